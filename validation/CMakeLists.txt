@@ -25,7 +25,7 @@ endfunction()
 
 file(GLOB case_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${case_dirs})
-  if(EXISTS ${dir}/CMakeLists.txt)
+  if(EXISTS ${dir}/CMakeLists.txt AND EXISTS ${dir}/check.cpp)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -69,6 +69,11 @@ void Coupling::compute_forces() {
     b.points.check();
     refresh_support(b);
     interpolate_unforced(fluid_, b.support, b.points.unforced, b.points.density);
+    // The velocity the fluid would have without the IB force includes the half
+    // background force (eq. 19): without it a driven flow slips by g/2rho at the body.
+    if (!background_.isZero())
+      for (Eigen::Index n = 0; n < b.points.size(); ++n)
+        b.points.unforced.col(n) += background_ / (2.0 * b.points.density[n]);
   }
   refresh_lambda();
   for (Body& b : bodies_) direct_force(b.points);

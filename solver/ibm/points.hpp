@@ -18,7 +18,9 @@ struct LagrangianPoints {
   Eigen::VectorXd volume;
   // Written by the coupling each step:
   Eigen::Matrix3Xd force;      // F(X), force density the body exerts on the fluid (eq. 66)
-  Eigen::Matrix3Xd unforced;   // U*(X), the interpolated unforced velocity (eq. 65)
+  // U*(X), the interpolated unforced velocity (eq. 65) plus the coupling's half
+  // background force g/2rho: the velocity without the IB force.
+  Eigen::Matrix3Xd unforced;
   Eigen::VectorXd density;     // rho(X), interpolated like U*
   Eigen::VectorXd lambda;      // Tao's correction (eq. 67); 1 when it is switched off
 

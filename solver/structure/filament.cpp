@@ -104,7 +104,7 @@ Filament::Filament(const FilamentParameters& parameters, const Points& positions
   p_.validate();
   wall_frame(p_, normal_, reference_, binormal_);
   const Eigen::Index np = n_ + 1;
-  for (Points* m : {&x_, &u_, &f_ext_, &xn_, &un_, &x1_, &u1_, &a_, &f_int_})
+  for (Points* m : {&x_, &u_, &f_ext_, &xn_, &un_, &x1_, &u1_, &a_, &f_int_, &drag_impulse_})
     m->setZero(3, np);
   flux_.setZero(3, n_);
   curv_.setZero(3, n_ + 2);
@@ -275,6 +275,22 @@ void Filament::elastic_force_density(Points& out) {
   internal_force_density(x_, out);
 }
 
+void Filament::set_drag(const Eigen::VectorXd& coefficient, const Points& target_velocity) {
+  const Eigen::Index np = n_ + 1;
+  if (coefficient.size() != np || target_velocity.cols() != np)
+    throw std::invalid_argument("Filament::set_drag: expected " + std::to_string(np) +
+                                " coefficients and target velocities, got " +
+                                std::to_string(coefficient.size()) + " and " +
+                                std::to_string(target_velocity.cols()));
+  if (!(coefficient.allFinite() && (coefficient.array() >= 0).all() && target_velocity.allFinite()))
+    throw std::invalid_argument("Filament::set_drag: coefficients must be finite and >= 0, "
+                                "target velocities finite");
+  drag_coefficient_ = coefficient;
+  drag_target_ = target_velocity;
+}
+
+void Filament::clear_drag() { drag_coefficient_.resize(0); }
+
 void Filament::accelerations(const Points& x, const Points& u, Points& a) {
   internal_force_density(x, f_int_);
   const double inv_rho = 1.0 / p_.excess_linear_density;
@@ -309,6 +325,15 @@ void Filament::step(double dt) {
   if (!(std::isfinite(dt) && dt > 0))
     throw std::invalid_argument("Filament::step: dt = " + std::to_string(dt) +
                                 " must be finite and > 0");
+  if (has_drag())
+    imex_drag_step(dt);
+  else
+    rk3_step(dt);
+  time_ += dt;
+  check_finite(dt);
+}
+
+void Filament::rk3_step(double dt) {
   xn_ = x_;
   un_ = u_;
   accelerations(x_, u_, a_);
@@ -320,20 +345,20 @@ void Filament::step(double dt) {
   accelerations(x1_, u1_, a_);
   x_ = (1.0 / 3.0) * xn_ + (2.0 / 3.0) * (x1_ + dt * u1_); // eq. 60
   u_ = (1.0 / 3.0) * un_ + (2.0 / 3.0) * (u1_ + dt * a_);  // eq. 59
-  time_ += dt;
-  check_finite(dt);
 }
 
-// Stability limit. SSP-RK3 is stable for eigenvalues i*omega of the linearised system
-// with |omega dt| <= sqrt(3) (|R(iy)|^2 = 1 - y^4/12 + y^6/36). The largest omega^2 of
-// each term, per unit rho_d (eigenvalues of the stencils with the ghost closures, all
-// below the interior Fourier bound; checked with a dense eigen-solve for N_b = 8..128):
-//   bending:  K_b |D4| <= 16 K_b / ds^4   (hinged, clamped and free ends alike),
-//   tension:  axial K_s (2 lambda - 1) times |D2| <= 4 / ds^2,
-//   spring:   the FirstSegment ghost adds (dM/dtheta) / ds^3 on point 1 (theta ~ x_1/ds).
-// On a curved filament the terms couple; omega_max^2 <= the sum of the parts (Weyl),
-// so the sum is used. A drag c adds a real eigenvalue -c/rho_d; adding (c/rho_d)^2
-// is conservative (the real-axis limit of RK3 is 2.51, not sqrt(3)).
+void Filament::imex_drag_step(double dt) {
+  internal_force_density(x_, f_int_);
+  const double rho = p_.excess_linear_density;
+  for (Eigen::Index i = 1; i <= n_; ++i) {
+    const double c = drag_coefficient_[i];
+    const Eigen::Vector3d explicit_force = f_int_.col(i) + f_ext_.col(i) - p_.damping * u_.col(i);
+    u_.col(i) = (rho * u_.col(i) + dt * (explicit_force + c * drag_target_.col(i))) / (rho + dt * c);
+    drag_impulse_.col(i) += (dt * c) * (drag_target_.col(i) - u_.col(i));
+    x_.col(i) += dt * u_.col(i);
+  }
+}
+
 double Filament::critical_time_step() const {
   const double rho = p_.excess_linear_density;
   if (!(rho > 0))
@@ -353,6 +378,10 @@ double Filament::critical_time_step() const {
     omega2 += k_spring / (ds2 * ds_);
   }
   omega2 /= rho;
+  if (has_drag()) { // IMEX: omega^2 dt^2 < 4 + 2 (c_min / rho) dt
+    const double rate = drag_coefficient_.tail(n_).minCoeff() / rho;
+    return omega2 > 0 ? (rate + std::sqrt(rate * rate + 4.0 * omega2)) / omega2 : INFINITY;
+  }
   const double drag_rate = p_.damping / rho;
   omega2 += drag_rate * drag_rate;
   return omega2 > 0 ? std::sqrt(3.0 / omega2) : INFINITY;

@@ -127,6 +127,25 @@ public:
   void set_uniform_external_force_density(const Eigen::Vector3d& f);
   // Adds a point force [N] at point i as the density F / lumped_length(i).
   void add_point_force(Eigen::Index i, const Eigen::Vector3d& force);
+
+  // A drag towards a given velocity, -c_i (U_i - W_i) per unit length [N s/m^2 times m/s].
+  // The immersed-boundary coupling uses it for the direct-forcing force (eq. 66) as a
+  // function of the filament's own velocity: c_i = 2 lambda_i rho_i dV_i / (dt l_i), W = U*.
+  // For the cilium of Table 4.1 it is stiff: c / rho_d ~ 1e3 per fluid step, so RK3
+  // (eq. 55-60) would need ~1e3 sub-steps. While a drag is set, step() therefore uses the
+  // IMEX Euler step: drag implicit, elastic and external forces explicit,
+  //     (rho_d + dt c) U' = rho_d U + dt (f_el(X) + f_ext + c W),   X' = X + dt U',
+  // which is stable for dt^2 omega^2 < 4 + 2 c dt / rho_d (omega: the elastic frequency
+  // of critical_time_step) and exact in the overdamped limit (U' = W + f / c: the
+  // mobility of a light filament in a viscous fluid), first order in dt. The drag's
+  // impulse is accumulated so the fluid can be given exactly the opposite momentum.
+  void set_drag(const Eigen::VectorXd& coefficient, const Points& target_velocity);
+  void clear_drag();
+  bool has_drag() const { return drag_coefficient_.size() > 0; }
+  // Sum over steps of dt c (W - U') per unit length [N s/m] since the last reset: exactly
+  // the momentum the drag gave each point.
+  const Points& drag_impulse() const { return drag_impulse_; }
+  void reset_drag_impulse() { drag_impulse_.setZero(); }
   // Length of filament that point i represents: ds, ds/2 at the tip (and base).
   double lumped_length(Eigen::Index i) const;
 
@@ -148,7 +167,9 @@ public:
   //   dt_crit = sqrt(3) / omega_max, omega_max^2 = (16 K_b/ds^4 + k_spring/ds^3
   //             + 4 K_s/ds^2) / rho_d + (c/rho_d)^2   (k_spring: FirstSegment only),
   // i.e. C = sqrt(3)/4 for bending (dt = C ds^2 sqrt(rho_d/K_b)) and C = sqrt(3)/2 for
-  // tension (dt = C ds sqrt(rho_d/K_s)); tests/structure measure these.
+  // tension (dt = C ds sqrt(rho_d/K_s)); tests/structure measure these. With a drag (IMEX
+  // step): the root of omega^2 dt^2 = 4 + 2 c_min dt / rho_d, c_min the smallest drag
+  // coefficient of the free points (omega without the damping term).
   double critical_time_step() const;
   // substep_safety * critical_time_step().
   double stable_time_step() const;
@@ -171,6 +192,8 @@ private:
   void internal_force_density(const Points& x, Points& f);
   void accelerations(const Points& x, const Points& u, Points& a);
   void check_finite(double dt) const;
+  void rk3_step(double dt);
+  void imex_drag_step(double dt);
   void require_inertia() const;
 
   FilamentParameters p_;
@@ -181,6 +204,9 @@ private:
   Points x_, u_, x_ref_, f_ext_;
   // Workspace of step(): stage states, accelerations, forces, segment fluxes, moments.
   Points xn_, un_, x1_, u1_, a_, f_int_, flux_, curv_;
+  // The drag of set_drag (empty coefficient: none) and its accumulated impulse.
+  Eigen::VectorXd drag_coefficient_;
+  Points drag_target_, drag_impulse_;
 };
 
 // N_b + 1 points on a straight line from the base along `direction`, spacing L/N_b.

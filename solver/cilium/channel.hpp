@@ -1,0 +1,50 @@
+#pragma once
+// The chapter-4 channel with (or without) its cilium, in lattice units: the
+// fluid (periodic x/y, bounce-back bottom, symmetry top), the oscillating or
+// steady drive as the coupling's background force, and the immersed filament
+// coupled in the order of thesis Fig. 2.7. Without the cilium the same
+// channel runs the uniform-force kernel (no IB work at all): the reference
+// for the WSS and OSI comparisons.
+#include <memory>
+#include <optional>
+
+#include "cilium/parameters.hpp"
+#include "flow/fluid.hpp"
+#include "ibm/coupling.hpp"
+#include "ibm/immersed_filament.hpp"
+
+namespace biofsi::cilium {
+
+class CiliumChannel {
+public:
+  CiliumChannel(const PhysicalParameters& physical, const Resolution& resolution);
+
+  const LatticeSetup& setup() const { return setup_; }
+  const PhysicalParameters& physical() const { return physical_; }
+  bool has_cilium() const { return body_.has_value(); }
+  long step_count() const { return step_; }
+  // Time in drive periods (steady drive: in viscous times H^2/nu).
+  double phase_time() const;
+  // Drive force density at the start of step `n`: A sin(2 pi n / T), or A.
+  double drive(long n) const;
+
+  void step();
+  void steps(long n);
+
+  flow::Fluid& fluid() { return *fluid_; }
+  const flow::Fluid& fluid() const { return *fluid_; }
+  // Requires has_cilium().
+  const structure::Filament& filament() const { return body_->filament(); }
+  const ibm::Coupling& coupling() const { return *coupling_; }
+  std::int64_t last_substeps() const { return body_ ? body_->last_substeps() : 0; }
+
+private:
+  PhysicalParameters physical_;
+  LatticeSetup setup_;
+  std::unique_ptr<flow::Fluid> fluid_;
+  std::unique_ptr<ibm::Coupling> coupling_;
+  std::optional<ibm::ImmersedFilament> body_;
+  long step_ = 0;
+};
+
+}  // namespace biofsi::cilium

@@ -1,0 +1,114 @@
+#include "cilium/parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace biofsi::cilium {
+
+namespace {
+void require(bool ok, const char* name, double value, const char* range) {
+  if (ok) return;
+  std::ostringstream m;
+  m << "cilium parameter " << name << " = " << value << " is outside the allowed range " << range;
+  throw std::invalid_argument(m.str());
+}
+int cells(double metres, double dx, const char* name) {
+  const double n = metres / dx;
+  const int rounded = int(std::lround(n));
+  if (rounded < 4 || std::abs(n - rounded) > 1e-6 * n)
+    throw std::invalid_argument(std::string("cilium box: ") + name + " = " + std::to_string(n) +
+                                " cells is not a whole number >= 4 at this resolution");
+  return rounded;
+}
+}  // namespace
+
+LinearDensity linear_density_from_string(const std::string& s) {
+  if (s == "excess") return LinearDensity::excess;
+  if (s == "printed") return LinearDensity::printed;
+  if (s == "total") return LinearDensity::total;
+  throw std::invalid_argument("linear density '" + s + "': allowed excess, printed, total");
+}
+
+std::string to_string(LinearDensity d) {
+  switch (d) {
+    case LinearDensity::excess: return "excess";
+    case LinearDensity::printed: return "printed";
+    case LinearDensity::total: return "total";
+  }
+  return "?";
+}
+
+double PhysicalParameters::rho_d() const {
+  const double area = std::numbers::pi * cilium_diameter * cilium_diameter / 4;
+  switch (linear_density) {
+    case LinearDensity::excess: return (cilium_density - fluid_density) * area;
+    case LinearDensity::printed: return 8.72e-12;  // Table 4.1 as printed
+    case LinearDensity::total: return cilium_density * area;
+  }
+  return 0;
+}
+
+double PhysicalParameters::peak_velocity() const { return reynolds_peak * viscosity / plate_distance; }
+
+double PhysicalParameters::drive_amplitude() const {
+  return 8 * fluid_density * peak_velocity() * viscosity / (plate_distance * plate_distance);
+}
+
+double PhysicalParameters::frequency() const {
+  return womersley * womersley * viscosity / (2 * std::numbers::pi * plate_distance * plate_distance);
+}
+
+void PhysicalParameters::validate() const {
+  for (auto [name, v] : {std::pair{"plate_distance", plate_distance}, {"cilium_length", cilium_length},
+                         {"cilium_diameter", cilium_diameter}, {"spacing_x", spacing_x},
+                         {"spacing_y", spacing_y}, {"fluid_density", fluid_density},
+                         {"viscosity", viscosity}, {"bending", bending}, {"stretching", stretching},
+                         {"reynolds_peak", reynolds_peak}})
+    require(std::isfinite(v) && v > 0, name, v, "(0, inf)");
+  require(std::isfinite(womersley) && womersley >= 0, "womersley", womersley, "[0, inf) (0 = steady)");
+  require(cilium_density > fluid_density || linear_density != LinearDensity::excess, "cilium_density",
+          cilium_density, "(fluid_density, inf) with the excess linear density (eq. 50 needs rho_d > 0)");
+  require(cilium_length < 0.5 * plate_distance, "cilium_length", cilium_length,
+          "(0, D/2): the cilium must fit below the symmetry plane");
+}
+
+LatticeSetup lattice_setup(const PhysicalParameters& p, const Resolution& r) {
+  p.validate();
+  require(r.cells_per_length >= 4, "cells_per_length", r.cells_per_length, "[4, inf)");
+  require(r.tau > 0.5, "tau", r.tau, "(0.5, inf)");
+  const auto u = units::LatticeUnits::from_tau({p.cilium_length, double(r.cells_per_length)},
+                                               p.viscosity, p.fluid_density, r.tau);
+  LatticeSetup s{u, {}, 0, 0, 0, 1, structure::FilamentParameters{}};
+  const double dx = u.dx();
+  s.extent = {cells(p.spacing_x, dx, "L_d"), cells(p.spacing_y, dx, "W_d"),
+              cells(0.5 * p.plate_distance, dx, "H_d = D/2")};
+  s.drive_amplitude = u.to_lattice(p.drive_amplitude(), units::dim::force_density);
+  s.peak_velocity = u.to_lattice(p.peak_velocity(), units::dim::velocity);
+  s.period = p.womersley > 0 ? 1.0 / u.to_lattice(p.frequency(), units::dim::frequency) : 0.0;
+  s.h = std::max(1.0, p.radius() / dx);
+
+  auto& f = s.filament;
+  f.length = r.cells_per_length;
+  f.segments = r.cells_per_length;  // ds = dx
+  f.stretching = u.to_lattice(p.stretching, units::dim::force);
+  f.bending = u.to_lattice(p.bending, units::dim::bending_rigidity);
+  f.excess_linear_density = u.to_lattice(p.rho_d(), {-1, 0, 1});
+  f.base = structure::BaseCondition::RotationalSpring;
+  f.spring_angle = structure::SpringAngle::AtWall;
+  f.spring.units = p.spring_units;
+  const units::Dimension spring_dim =
+      p.spring_units == structure::SpringUnits::ForceAtLength ? units::dim::force : units::dim::energy;
+  f.spring.k = u.to_lattice(p.spring_k, spring_dim);
+  f.spring.alpha = u.to_lattice(p.spring_alpha, spring_dim);
+  // Centre of the bottom plate, on the half-way wall (z = -1/2).
+  f.base_position = Eigen::Vector3d(0.5 * s.extent.nx, 0.5 * s.extent.ny, -0.5);
+  f.base_normal = Eigen::Vector3d::UnitZ();
+  f.reference_direction = Eigen::Vector3d::UnitX();  // the flow direction
+  f.validate();
+  return s;
+}
+
+}  // namespace biofsi::cilium

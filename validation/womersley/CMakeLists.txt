@@ -1,0 +1,1 @@
+biofsi_validation_case(womersley LIBS biofsi_cilium QUICK_TIMEOUT 180)
