@@ -17,6 +17,7 @@ struct Subcommand {
 constexpr Subcommand subcommands[] = {
     {"run", Command::run, true, true},       {"describe", Command::describe, true, false},
     {"keys", Command::keys, false, false},   {"help", Command::help, false, false},
+    {"cilium", Command::cilium, true, true}, {"cilium-keys", Command::cilium_keys, false, false},
     {"--help", Command::help, false, false}, {"-h", Command::help, false, false},
     {"--version", Command::version, false, false},
 };
@@ -24,7 +25,7 @@ constexpr Subcommand subcommands[] = {
 const Subcommand& find_subcommand(const std::string& name) {
   for (const auto& s : subcommands)
     if (name == s.name) return s;
-  throw UsageError("unknown command '" + name + "' (expected run, describe, keys or help)");
+  throw UsageError("unknown command '" + name + "' (expected run, describe, keys, cilium, cilium-keys or help)");
 }
 
 po::options_description options_for(const Subcommand& sub) {
@@ -79,6 +80,10 @@ std::string usage_text() {
        "      print the resolved parameters, dimensionless numbers and cost; writes nothing\n"
        "  biofsi keys\n"
        "      print every scene key with its type, default, unit, range and help\n"
+       "  biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"
+       "      one cilium case (chapters 4-5) run to its periodic state, with the no-cilium reference\n"
+       "  biofsi cilium-keys\n"
+       "      print every key of a cilium scene\n"
        "  biofsi --version\n"
        "exit codes: 0 done, 1 failed, 2 bad command line or scene, 3 the run became unstable\n";
   return s.str();

@@ -3,6 +3,8 @@
 //   biofsi run SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi describe SCENE.ini [--set key=value ...]
 //   biofsi keys
+//   biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
+//   biofsi cilium-keys
 //   biofsi help | --help | --version
 #include <filesystem>
 #include <optional>
@@ -12,7 +14,7 @@
 
 namespace biofsi::app {
 
-enum class Command { run, describe, keys, help, version };
+enum class Command { run, describe, keys, cilium, cilium_keys, help, version };
 
 struct CommandLine {
   Command command = Command::help;

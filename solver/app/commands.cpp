@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/cilium_scene.hpp"
 #include "app/describe.hpp"
 #include "app/fluid_case.hpp"
 #include "app/fluid_scene.hpp"
@@ -21,11 +22,19 @@ int keys_command() {
   return exit_code::done;
 }
 
+int cilium_keys_command() {
+  std::cout << "Keys of a cilium scene (`biofsi cilium SCENE.ini`; SI units; override with --set key=value):\n\n"
+            << cilium_scene_schema().help_text();
+  return exit_code::done;
+}
+
 int dispatch(const CommandLine& cl) {
   switch (cl.command) {
     case Command::run: return run_command(cl);
     case Command::describe: return describe_command(cl);
     case Command::keys: return keys_command();
+    case Command::cilium: return cilium_command(cl);
+    case Command::cilium_keys: return cilium_keys_command();
     case Command::version:
       std::cout << "biofsi " << BIOFSI_GIT_REVISION << " (" << BIOFSI_BUILD_TYPE << ")\n";
       return exit_code::done;

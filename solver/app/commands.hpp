@@ -14,6 +14,8 @@ inline constexpr int unstable = 3;   // the run stopped unstable; what it wrote 
 int run_command(const CommandLine& cl);       // run.cpp
 int describe_command(const CommandLine& cl);  // commands.cpp
 int keys_command();                           // commands.cpp
+int cilium_command(const CommandLine& cl);    // cilium_run.cpp
+int cilium_keys_command();                    // commands.cpp
 int dispatch(const CommandLine& cl);          // commands.cpp
 
 }  // namespace biofsi::app

@@ -18,9 +18,11 @@ void require(bool ok, const char* name, double value, const char* range) {
 int cells(double metres, double dx, const char* name) {
   const double n = metres / dx;
   const int rounded = int(std::lround(n));
-  if (rounded < 4 || std::abs(n - rounded) > 1e-6 * n)
-    throw std::invalid_argument(std::string("cilium box: ") + name + " = " + std::to_string(n) +
-                                " cells is not a whole number >= 4 at this resolution");
+  if (rounded < 4 || std::abs(n - rounded) > 1e-6 * n) {
+    std::ostringstream m;
+    m << "cilium box: " << name << " = " << n << " cells is not a whole number >= 4 at this resolution";
+    throw std::invalid_argument(m.str());
+  }
   return rounded;
 }
 }  // namespace
@@ -39,6 +41,31 @@ std::string to_string(LinearDensity d) {
     case LinearDensity::total: return "total";
   }
   return "?";
+}
+
+SpringQuadratic spring_quadratic_from_string(const std::string& s) {
+  if (s == "as_printed") return SpringQuadratic::as_printed;
+  if (s == "stiffening") return SpringQuadratic::stiffening;
+  if (s == "none") return SpringQuadratic::none;
+  throw std::invalid_argument("spring quadratic term '" + s + "': allowed as_printed, stiffening, none");
+}
+
+std::string to_string(SpringQuadratic q) {
+  switch (q) {
+    case SpringQuadratic::as_printed: return "as_printed";
+    case SpringQuadratic::stiffening: return "stiffening";
+    case SpringQuadratic::none: return "none";
+  }
+  return "?";
+}
+
+double PhysicalParameters::effective_alpha() const {
+  switch (spring_quadratic) {
+    case SpringQuadratic::as_printed: return spring_alpha;
+    case SpringQuadratic::stiffening: return std::abs(spring_alpha);
+    case SpringQuadratic::none: return 0.0;
+  }
+  return spring_alpha;
 }
 
 double PhysicalParameters::rho_d() const {
@@ -102,7 +129,7 @@ LatticeSetup lattice_setup(const PhysicalParameters& p, const Resolution& r) {
   const units::Dimension spring_dim =
       p.spring_units == structure::SpringUnits::ForceAtLength ? units::dim::force : units::dim::energy;
   f.spring.k = u.to_lattice(p.spring_k, spring_dim);
-  f.spring.alpha = u.to_lattice(p.spring_alpha, spring_dim);
+  f.spring.alpha = u.to_lattice(p.effective_alpha(), spring_dim);
   // Centre of the bottom plate, on the half-way wall (z = -1/2).
   f.base_position = Eigen::Vector3d(0.5 * s.extent.nx, 0.5 * s.extent.ny, -0.5);
   f.base_normal = Eigen::Vector3d::UnitZ();

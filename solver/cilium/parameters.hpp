@@ -11,6 +11,11 @@
 //  * basal spring units: ForceAtLength (M = L (k theta + alpha theta|theta|));
 //    read as N m/rad the base would be clamped (k L / K_b ~ 2e6), which
 //    contradicts the +-14.2 deg basal rotation of 4.2;
+//  * basal spring quadratic term: stiffening (+|alpha|), chosen by comparison
+//    with the thesis: as printed (alpha < 0) the moment turns over at 2.6 deg
+//    and the baseline cilium collapses onto the wall within the first period
+//    (measured), while the thesis reports +-14.2 deg; with |alpha| the
+//    baseline at 10 cells per L gives about +-10 deg, with alpha = 0 +-28 deg;
 //  * linear density: the excess (rho_c - rho) pi d^2/4 = 3.46e-12 kg/m,
 //    because eq. 50 has rho_d = (rho_c - rho) A on its left-hand side; the
 //    printed 8.72e-12 and the total rho_c A = 3.49e-11 are options;
@@ -30,6 +35,12 @@
 namespace biofsi::cilium {
 
 enum class LinearDensity { excess, printed, total };
+// The quadratic term of the basal spring M = lever (k theta + alpha theta|theta|):
+// as printed (alpha = -1e-10 < 0: the moment peaks at 1.3 deg and turns over at 2.6 deg,
+// basal_spring.hpp), stiffening (alpha -> +|alpha|), or none (alpha = 0, linear).
+enum class SpringQuadratic { as_printed, stiffening, none };
+SpringQuadratic spring_quadratic_from_string(const std::string& s);  // throws
+std::string to_string(SpringQuadratic q);
 LinearDensity linear_density_from_string(const std::string& s);  // throws
 std::string to_string(LinearDensity d);
 
@@ -46,6 +57,7 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
   double spring_k = 4.6e-12;      // k [N/rad] (Resnick)
   double spring_alpha = -1e-10;   // alpha [N/rad^2] (Resnick)
   structure::SpringUnits spring_units = structure::SpringUnits::ForceAtLength;
+  SpringQuadratic spring_quadratic = SpringQuadratic::stiffening;
   LinearDensity linear_density = LinearDensity::excess;
   double stretching = 1e-7;       // K_s [N]
   double reynolds_peak = 0.2;     // Re_peak (eq. 100)
@@ -53,6 +65,7 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
   bool with_cilium = true;        // false: the reference channel without it
 
   double radius() const { return 0.5 * cilium_diameter; }
+  double effective_alpha() const;              // alpha after spring_quadratic
   double rho_d() const;                        // kg/m, by `linear_density`
   double peak_velocity() const;                // u0 = Re nu / D
   double drive_amplitude() const;              // A = 8 rho u0 nu / D^2 [Pa/m]

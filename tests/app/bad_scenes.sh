@@ -9,6 +9,8 @@
 #   forcing   the oscillating drive F(t) = force + amplitude sin(2 pi t/T)
 #             (eq. 102) puts exactly sum F into a periodic box
 #   describe  describe and keys print what they promise and write nothing
+#   cilium    `biofsi cilium`: bad cilium scenes exit 2 and leave nothing; the
+#             smoke case runs one period and writes its four tables
 # usage: bad_scenes.sh BIOFSI SCENES_DIR [GROUP ...]   (no group: all)
 set -uo pipefail
 
@@ -18,7 +20,7 @@ shift 2
 biofsi=$(realpath "$biofsi")
 scenes=$(realpath "$scenes")
 groups=("$@")
-[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe)
+[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium)
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -38,6 +40,26 @@ expect_bad() {
   if [[ $(wc -l <"$work/err") -ne 1 ]]; then fail "$name: the error is not one line: $(cat "$work/err")"; return; fi
   if [[ -e "$results" ]]; then fail "$name: left $results behind"; return; fi
   pass "$name"
+}
+
+group_cilium() {
+  local c="$scenes/cilium"
+  expect_bad cilium_unknown_key "unknown key 'cilium.bendng' (did you mean 'cilium.bending'?)" cilium "$c/unknown_key.ini"
+  expect_bad cilium_fractional_width "W_d = 9.6 cells is not a whole number" cilium "$c/fractional_width.ini"
+  local results="$work/cilium"
+  if ! "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id smoke >"$work/out" 2>"$work/err"; then
+    fail "cilium smoke: exit $? ($(tail -c 300 "$work/err"))"; return
+  fi
+  local dir="$results/smoke/smoke"
+  for f in series.csv profiles.csv osi.csv summary.csv scene.ini run.json; do
+    [[ -s "$dir/$f" ]] || { fail "cilium smoke: $f missing"; return; }
+  done
+  [[ $(wc -l <"$dir/series.csv") -eq 21 ]] || { fail "cilium smoke: series.csv has $(wc -l <"$dir/series.csv") lines, expected 1 + 20"; return; }
+  grep -q '"status": "finished"' "$dir/run.json" || { fail "cilium smoke: run.json status is not finished"; return; }
+  # The drive moved the cilium downstream and back (eq. 102: a sine): both signs seen.
+  awk -F, 'NR > 1 { if ($4 > 1e-3) p = 1; if ($4 < -1e-3) n = 1 } END { exit !(p && n) }' "$dir/series.csv" \
+    || { fail "cilium smoke: the tip did not swing both ways"; return; }
+  pass "cilium smoke"
 }
 
 group_bad() {

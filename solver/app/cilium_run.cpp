@@ -1,0 +1,37 @@
+// `biofsi cilium SCENE.ini`: one chapter-4/5 case to its periodic state.
+// Like `biofsi run`: the scene is checked before the run folder exists.
+#include <cstdio>
+#include <iostream>
+
+#include "app/cilium_scene.hpp"
+#include "app/commands.hpp"
+#include "io/run_directory.hpp"
+
+namespace biofsi::app {
+
+int cilium_command(const CommandLine& cl) {
+  const io::Scene scene = io::Scene::load(cilium_scene_schema(), cl.scene, cl.overrides);
+  const CiliumCase c = build_cilium_case(scene);
+  const auto s = cilium::lattice_setup(c.physical, c.resolution);
+  std::printf("biofsi cilium: %d x %d x %d cells, tau %.3g, dx %.3g m, dt %.3g s, %.0f steps per period,"
+              " h = %.2f cells; cost up to %.3g cell updates (%d periods)\n",
+              s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
+              double(s.extent.cells()) * s.period * c.control.max_periods * (c.control.reference ? 2 : 1),
+              c.control.max_periods);
+  std::fflush(stdout);
+  io::RunDirectory run = io::RunDirectory::create(cl.results, scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+  run.commit();
+  try {
+    const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());
+    run.close(io::RunOutcome::finished);
+    std::printf("biofsi cilium: %s: %d periods (%s) in %.3g s\n", run.root().string().c_str(), r.periods,
+                r.periodic ? "periodic" : "NOT periodic within run.max_periods", r.seconds);
+    return exit_code::done;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "biofsi: scene " << scene.file().string() << ": " << e.what() << "\n";
+    run.close(io::RunOutcome::unstable, e.what());
+    return exit_code::unstable;
+  }
+}
+
+}  // namespace biofsi::app

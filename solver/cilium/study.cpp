@@ -1,0 +1,222 @@
+#include "cilium/study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+#include "analysis/wall_shear.hpp"
+#include "cilium/channel.hpp"
+#include "cilium/measures.hpp"
+#include "io/csv_writer.hpp"
+#include "io/progress.hpp"
+
+namespace biofsi::cilium {
+
+namespace {
+
+using boundary::Face;
+
+struct Cycle {  // the samples of one period
+  std::vector<double> t, drive, deflection, tas, height, basal, curv_a, curv_b, curv_c, wss, wss_ref;
+  analysis::OsiAccumulator osi;
+  std::vector<std::array<double, 2>> profile_times;  // (t, sample index) of the snapshots
+  std::vector<Eigen::Matrix3Xd> profiles;
+  std::vector<CiliumSample> samples;
+};
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
+
+double cycle_change(const Cycle& a, const Cycle& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.deflection.size(); ++k) d = std::max(d, std::abs(a.deflection[k] - b.deflection[k]));
+  const double amp = max_abs(b.deflection);
+  return amp > 0 ? d / amp : 0;
+}
+
+void check_stable(const flow::Fluid& fluid, long step, const char* which) {
+  const auto inst = fluid.find_instability(0.3);
+  if (inst.found) throw std::runtime_error(std::string(which) + ": " + inst.describe(step));
+}
+
+void write_profiles(const std::filesystem::path& file, const Cycle& c, double L) {
+  io::CsvWriter w(file, {"t_over_T", "s_over_L", "x_over_L", "y_over_L", "z_over_L"});
+  for (std::size_t k = 0; k < c.profiles.size(); ++k) {
+    const auto& x = c.profiles[k];
+    for (Eigen::Index i = 0; i < x.cols(); ++i)
+      w.row({c.profile_times[k][0], double(i) / double(x.cols() - 1), (x(0, i) - x(0, 0)) / L,
+             (x(1, i) - x(1, 0)) / L, (x(2, i) - x(2, 0)) / L});
+  }
+}
+
+void write_osi(const std::filesystem::path& file, const Cycle& c, int nx, int ny, double stress_scale) {
+  io::CsvWriter w(file, {"x", "y", "osi", "mean_wss_x_Pa", "mean_wss_magnitude_Pa"});
+  const auto osi = c.osi.osi();
+  const auto tx = c.osi.mean_tx();
+  const auto mag = c.osi.mean_magnitude();
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      const std::size_t i = std::size_t(x + nx * y);
+      w.row({double(x), double(y), osi[i], tx[i] * stress_scale, mag[i] * stress_scale});
+    }
+}
+
+}  // namespace
+
+void StudyControl::validate() const {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("study control: " + what); };
+  if (min_periods < 1 || max_periods < min_periods)
+    fail("need 1 <= min_periods <= max_periods (got " + std::to_string(min_periods) + ", " + std::to_string(max_periods) + ")");
+  if (!(periodic_tolerance > 0)) fail("periodic_tolerance must be > 0");
+  if (samples_per_period < 8 || samples_per_period % 2 != 0)
+    fail("samples_per_period = " + std::to_string(samples_per_period) + " must be even and >= 8");
+  if (profiles_per_period < 1 || profiles_per_period > samples_per_period)
+    fail("profiles_per_period must be in [1, samples_per_period]");
+}
+
+StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution,
+                      const StudyControl& control, const std::filesystem::path& out) {
+  control.validate();
+  if (!physical.with_cilium) throw std::invalid_argument("run_study: the study needs the cilium (with_cilium)");
+  if (physical.womersley <= 0) throw std::invalid_argument("run_study: needs an oscillating drive (womersley > 0)");
+  const auto t0 = std::chrono::steady_clock::now();
+  CiliumChannel channel(physical, resolution);
+  std::unique_ptr<CiliumChannel> reference;
+  if (control.reference) {
+    PhysicalParameters without = physical;
+    without.with_cilium = false;
+    reference = std::make_unique<CiliumChannel>(without, resolution);
+  }
+  const auto& setup = channel.setup();
+  const double T = setup.period, L = setup.filament.length;
+  const double stress_scale = setup.units.scale(units::dim::pressure);
+  const int S = control.samples_per_period;
+  std::filesystem::create_directories(out);
+  io::CsvWriter series(out / "series.csv",
+                       {"cycle", "t_over_T", "drive_over_A", "tip_deflection_over_L", "tip_angular_speed_rad_per_T",
+                        "height_over_L", "basal_angle_deg", "max_curvature_L", "mts_location_over_L", "curvature_A_L",
+                        "curvature_B_L", "curvature_C_L", "stretch_state", "wss_mean_Pa", "wss_mean_reference_Pa"});
+  io::ProgressLine progress("cilium Re=" + std::to_string(physical.reynolds_peak) + " Wo=" + std::to_string(physical.womersley),
+                            std::uint64_t(std::ceil(control.max_periods * T)), stderr,
+                            control.progress ? std::nullopt : std::optional<bool>(false));
+  StudyResult result;
+  Cycle previous, current;
+  long sample = 0;
+  for (int cycle = 0; cycle < control.max_periods; ++cycle) {
+    current = Cycle{};
+    for (int k = 0; k < S; ++k) {
+      ++sample;
+      const long target = std::lround(double(sample) * T / S);
+      while (channel.step_count() < target) {
+        channel.step();
+        if (reference) reference->step();
+        progress.update(std::uint64_t(channel.step_count()));
+      }
+      const double t = double(channel.step_count()) / T;
+      const CiliumSample cs = sample_cilium(channel.filament(), T);
+      const auto wss_field = analysis::wall_shear(channel.fluid(), Face::zmin);
+      const double wss = wss_field.mean_magnitude() * stress_scale;
+      const double wss_ref = reference ? analysis::wall_shear(reference->fluid(), Face::zmin).mean_magnitude() * stress_scale : NAN;
+      const double drive = channel.drive(channel.step_count()) / setup.drive_amplitude;
+      series.row({double(cycle), t, drive, cs.tip_deflection, cs.tip_angular_speed, cs.height, cs.basal_angle_deg,
+                  cs.max_curvature, cs.mts_location, cs.curvature_a, cs.curvature_b, cs.curvature_c,
+                  double(cs.stretch_state), wss, wss_ref});
+      current.t.push_back(t);
+      current.drive.push_back(drive);
+      current.deflection.push_back(cs.tip_deflection);
+      current.tas.push_back(cs.tip_angular_speed);
+      current.height.push_back(cs.height);
+      current.basal.push_back(cs.basal_angle_deg);
+      current.curv_a.push_back(cs.curvature_a);
+      current.curv_b.push_back(cs.curvature_b);
+      current.curv_c.push_back(cs.curvature_c);
+      current.wss.push_back(wss);
+      current.wss_ref.push_back(wss_ref);
+      current.samples.push_back(cs);
+      current.osi.add(wss_field, T / S);
+      if (k % std::max(1, S / control.profiles_per_period) == 0) {
+        current.profile_times.push_back({t, double(k)});
+        current.profiles.push_back(channel.filament().positions());
+      }
+    }
+    check_stable(channel.fluid(), channel.step_count(), "cilium channel");
+    result.periods = cycle + 1;
+    const double change = cycle > 0 ? cycle_change(previous, current) : INFINITY;
+    result.values["cycle_to_cycle_change"] = change;
+    previous = current;
+    if (result.periods >= control.min_periods && change < control.periodic_tolerance) {
+      result.periodic = true;
+      break;
+    }
+  }
+  progress.finish();
+  const Cycle& c = previous;  // the recorded cycle
+  write_profiles(out / "profiles.csv", c, L);
+  write_osi(out / "osi.csv", c, setup.extent.nx, setup.extent.ny, stress_scale);
+
+  auto& v = result.values;
+  v["periods"] = result.periods;
+  v["periodic"] = result.periodic;
+  v["max_tip_deflection_over_L"] = *std::max_element(c.deflection.begin(), c.deflection.end());
+  v["min_tip_deflection_over_L"] = *std::min_element(c.deflection.begin(), c.deflection.end());
+  v["max_height_over_L"] = *std::max_element(c.height.begin(), c.height.end());
+  v["min_height_over_L"] = *std::min_element(c.height.begin(), c.height.end());
+  v["mean_height_over_L"] = mean(c.height);
+  v["max_basal_angle_deg"] = *std::max_element(c.basal.begin(), c.basal.end());
+  v["min_basal_angle_deg"] = *std::min_element(c.basal.begin(), c.basal.end());
+  v["max_tip_angular_speed_rad_per_T"] = max_abs(c.tas);
+  v["phase_lag_tip_deflection_deg"] = phase_lag_deg(c.t, c.deflection);
+  v["phase_lag_tip_angular_speed_deg"] = phase_lag_deg(c.t, c.tas);
+  v["phase_lag_curvature_A_deg"] = phase_lag_deg(c.t, c.curv_a);
+  v["phase_lag_curvature_B_deg"] = phase_lag_deg(c.t, c.curv_b);
+  v["phase_lag_curvature_C_deg"] = phase_lag_deg(c.t, c.curv_c);
+  v["max_curvature_A_L"] = max_abs(c.curv_a);
+  v["max_curvature_B_L"] = max_abs(c.curv_b);
+  v["max_curvature_C_L"] = max_abs(c.curv_c);
+  v["mean_curvature_A_L"] = mean(std::vector<double>(c.curv_a.begin(), c.curv_a.end()));
+  double mts_min = 1, mts_max = 0, states = 0;
+  for (const auto& s : c.samples) {
+    mts_min = std::min(mts_min, s.mts_location);
+    mts_max = std::max(mts_max, s.mts_location);
+    states = std::max(states, double(s.stretch_state));
+  }
+  v["mts_location_min_over_L"] = mts_min;
+  v["mts_location_max_over_L"] = mts_max;
+  v["max_stretch_state"] = states;
+  v["stroke_asymmetry_tip_deflection"] = stroke_asymmetry(c.deflection);
+  v["mean_wss_Pa"] = mean(c.wss);
+  if (reference) {
+    v["mean_wss_reference_Pa"] = mean(c.wss_ref);
+    v["wss_decrease_percent"] = 100 * (1 - mean(c.wss) / mean(c.wss_ref));
+  }
+  v["osi_area_fraction_below_0.5"] = c.osi.area_fraction_below(0.5 - 1e-3);
+  const auto osi = c.osi.osi();
+  v["osi_min"] = *std::min_element(osi.begin(), osi.end());
+  v["steps_per_period"] = T;
+  v["cells"] = double(setup.extent.cells());
+  v["tau"] = resolution.tau;
+  v["cells_per_length"] = resolution.cells_per_length;
+  v["filament_substeps_last"] = double(channel.last_substeps());
+  const auto& timing = channel.coupling().timing();
+  v["ib_over_fluid_time"] = timing.ib_seconds / timing.fluid_seconds;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  v["wall_seconds"] = result.seconds;
+  io::CsvWriter summary(out / "summary.csv", {"value"}, {"quantity"});
+  for (const auto& [key, value] : v) {
+    const std::string name[] = {key};
+    const double val[] = {value};
+    summary.row(val, name);
+  }
+  return result;
+}
+
+}  // namespace biofsi::cilium

@@ -1,0 +1,40 @@
+#pragma once
+// One case of the chapter-4/5 studies: the cilium channel and, beside it, the
+// same channel without the cilium (the WSS/OSI reference), run cycle by cycle
+// until the flapping is periodic: the tip-deflection trajectory of a cycle
+// differs from the previous one by less than `periodic_tolerance` of its
+// amplitude (or `max_periods` is reached; the summary says which). The last
+// cycle is the recorded one. Files written into `out`:
+//   series.csv    every sample of every cycle (drive, cilium measures, WSS)
+//   profiles.csv  cilium snapshots of the recorded cycle (Fig. 4.2, 4.3)
+//   osi.csv       OSI (eq. 105) and mean WSS on the bottom wall over it (Fig. 4.12)
+//   summary.csv   quantity,value,unit: ranges, means, phase lags, WSS decrease, ...
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "cilium/parameters.hpp"
+
+namespace biofsi::cilium {
+
+struct StudyControl {
+  int min_periods = 2, max_periods = 8;
+  double periodic_tolerance = 0.01;  // of the tip-deflection amplitude
+  int samples_per_period = 100;      // even (the stroke symmetry pairs t and t + T/2)
+  int profiles_per_period = 10;
+  bool reference = true;             // run the no-cilium channel beside it
+  bool progress = true;              // a progress line on stderr (when a terminal)
+  void validate() const;
+};
+
+struct StudyResult {
+  std::map<std::string, double> values;  // as in summary.csv
+  int periods = 0;
+  bool periodic = false;
+  double seconds = 0;
+};
+
+StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution,
+                      const StudyControl& control, const std::filesystem::path& out);
+
+}  // namespace biofsi::cilium
