@@ -1,0 +1,188 @@
+#include "geometry/curve.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace biofsi::geometry {
+
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument("geometry: " + message);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+CurvePiece CurvePiece::straight(const Vec3& start, const Vec3& direction, double length) {
+  require(length >= 0.0 && std::isfinite(length),
+          "straight segment length = " + number(length) + " is outside [0, inf)");
+  require(direction.norm() > 0.0, "straight segment direction must be non-zero");
+  CurvePiece p;
+  p.origin_ = start;
+  p.e1_ = direction.normalized();
+  p.e2_ = Vec3::Zero();
+  p.length_ = length;
+  return p;
+}
+
+CurvePiece CurvePiece::arc(const Vec3& start, const Vec3& start_tangent,
+                           const Vec3& towards_centre, double radius, double angle) {
+  require(radius > 0.0 && std::isfinite(radius),
+          "arc radius = " + number(radius) + " is outside (0, inf)");
+  require(angle > 0.0 && angle <= M_PI,
+          "arc angle = " + number(angle) + " is outside (0, pi]");
+  const Vec3 t = start_tangent.normalized();
+  const Vec3 n = towards_centre.normalized();
+  require(std::abs(t.dot(n)) < 1e-12, "arc: towards_centre must be normal to the tangent");
+  CurvePiece p;
+  p.origin_ = start + radius * n;
+  p.e1_ = -n;  // from the centre to the start point
+  p.e2_ = t;
+  p.radius_ = radius;
+  p.length_ = radius * angle;
+  return p;
+}
+
+Vec3 CurvePiece::point(double t) const {
+  if (!is_arc()) return origin_ + t * e1_;
+  const double phi = t / radius_;
+  return origin_ + radius_ * (std::cos(phi) * e1_ + std::sin(phi) * e2_);
+}
+
+Vec3 CurvePiece::tangent(double t) const {
+  if (!is_arc()) return e1_;
+  const double phi = t / radius_;
+  return -std::sin(phi) * e1_ + std::cos(phi) * e2_;
+}
+
+ClosestPoint CurvePiece::closest(const Vec3& x) const {
+  double t;
+  if (!is_arc()) {
+    t = std::clamp((x - origin_).dot(e1_), 0.0, length_);
+  } else {
+    // |x - p(phi)|^2 = |q_normal|^2 + |q_plane|^2 + R^2 - 2 R |q_plane| cos(phi - phi_q):
+    // the nearest phi is phi_q if it lies on the arc, otherwise the nearer end.
+    const Vec3 q = x - origin_;
+    const double phi_q = std::atan2(q.dot(e2_), q.dot(e1_));
+    const double angle = length_ / radius_;
+    if (phi_q >= 0.0 && phi_q <= angle)
+      t = phi_q * radius_;
+    else
+      t = (x - point(0.0)).squaredNorm() <= (x - point(length_)).squaredNorm() ? 0.0 : length_;
+  }
+  ClosestPoint c;
+  c.s = t;
+  c.point = point(t);
+  c.tangent = tangent(t);
+  c.distance = (x - c.point).norm();
+  return c;
+}
+
+double CurvePiece::support(const Vec3& d) const {
+  double best = std::max(d.dot(point(0.0)), d.dot(point(length_)));
+  if (is_arc()) {
+    const double phi = std::atan2(d.dot(e2_), d.dot(e1_));
+    if (phi >= 0.0 && phi <= length_ / radius_) best = std::max(best, d.dot(point(phi * radius_)));
+  }
+  return best;
+}
+
+PiecewiseCurve::PiecewiseCurve(std::vector<CurvePiece> pieces, const Vec3& period)
+    : pieces_(std::move(pieces)), period_(period) {
+  require(!pieces_.empty(), "a piecewise curve needs at least one piece");
+  offsets_.push_back(0.0);
+  for (const CurvePiece& p : pieces_) offsets_.push_back(offsets_.back() + p.length());
+  require(length() > 0.0, "a piecewise curve must have positive length");
+}
+
+PiecewiseCurve::Local PiecewiseCurve::locate(double s) const {
+  Vec3 shift = Vec3::Zero();
+  if (periodic()) {
+    const double copies = std::floor(s / length());
+    s -= copies * length();
+    shift = copies * period_;
+  } else {
+    s = std::clamp(s, 0.0, length());
+  }
+  const auto it = std::upper_bound(offsets_.begin(), offsets_.end(), s);
+  const int piece =
+      std::clamp(static_cast<int>(it - offsets_.begin()) - 1, 0, static_cast<int>(pieces_.size()) - 1);
+  return {piece, s - offsets_[piece], shift};
+}
+
+Vec3 PiecewiseCurve::point(double s) const {
+  const Local l = locate(s);
+  return pieces_[l.piece].point(l.t) + l.shift;
+}
+
+Vec3 PiecewiseCurve::tangent(double s) const {
+  const Local l = locate(s);
+  return pieces_[l.piece].tangent(l.t);
+}
+
+double PiecewiseCurve::curvature(double s) const { return pieces_[locate(s).piece].curvature(); }
+
+ClosestPoint PiecewiseCurve::closest_in_one_copy(const Vec3& x) const {
+  ClosestPoint best;
+  best.distance = INFINITY;
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    ClosestPoint c = pieces_[i].closest(x);
+    if (c.distance < best.distance) {
+      best = c;
+      best.s += offsets_[i];
+      best.piece = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+ClosestPoint PiecewiseCurve::closest(const Vec3& x) const {
+  if (!periodic()) return closest_in_one_copy(x);
+  // Copies k-1, k, k+1 around the copy whose slab along the period contains x suffice when
+  // each copy stays inside its slab (true for the vessels here: y never decreases along the
+  // centreline); a point of copy k+2 shifted back by one period is always nearer to x.
+  const double along = (x - pieces_.front().start()).dot(period_) / period_.squaredNorm();
+  const double k0 = std::floor(along);
+  ClosestPoint best;
+  best.distance = INFINITY;
+  for (double k = k0 - 1.0; k <= k0 + 1.0; k += 1.0) {
+    ClosestPoint c = closest_in_one_copy(x - k * period_);
+    if (c.distance < best.distance) {
+      best = c;
+      best.s += k * length();
+      best.point += k * period_;
+    }
+  }
+  return best;
+}
+
+double PiecewiseCurve::max_tangent_jump() const {
+  double jump = 0.0;
+  for (std::size_t i = 1; i < pieces_.size(); ++i)
+    jump = std::max(jump, (pieces_[i].tangent(0.0) -
+                           pieces_[i - 1].tangent(pieces_[i - 1].length())).norm());
+  if (periodic())
+    jump = std::max(jump, (pieces_.front().tangent(0.0) -
+                           pieces_.back().tangent(pieces_.back().length())).norm());
+  return jump;
+}
+
+double PiecewiseCurve::max_position_jump() const {
+  double jump = 0.0;
+  for (std::size_t i = 1; i < pieces_.size(); ++i)
+    jump = std::max(jump, (pieces_[i].start() - pieces_[i - 1].end()).norm());
+  if (periodic())
+    jump = std::max(jump, (pieces_.front().start() + period_ - pieces_.back().end()).norm());
+  return jump;
+}
+
+}  // namespace biofsi::geometry

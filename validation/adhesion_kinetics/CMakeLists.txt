@@ -1,0 +1,1 @@
+biofsi_validation_case(adhesion_kinetics LIBS biofsi_adhesion QUICK_TIMEOUT 120)
