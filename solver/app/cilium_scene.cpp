@@ -12,6 +12,9 @@ io::SceneSchema make_schema() {
   s.text("name", "cilium", "scene name (the results folder is named after the file)")
       .real("flow.reynolds_peak", 0.2, "", "Re_peak = u0 D / nu (eq. 100)", Range::positive())
       .real("flow.womersley", 0.6, "", "Wo = D sqrt(2 pi f / nu) (eq. 100)", Range::positive())
+      .real("fluid.power_law_index", 1.0, "", "n of nu = m gammadot^(n-1) (eq. 108); 1 = Newtonian; with n != 1 "
+            "flow.reynolds_peak is Re_PL (eq. 114), m follows from it (see solver/cilium/parameters.hpp)",
+            Range::between(0.2, 3.0))
       .real("geometry.plate_distance", 24e-6, "m", "D, distance between the plates (Table 4.1)", Range::positive())
       .real("geometry.length_ratio", 0.25, "", "L* = L / D (eq. 101)", Range::between(0.01, 0.49))
       .real("geometry.spacing_x_ratio", 2.0, "", "L_d* = L_d / L, cilium spacing along the flow (eq. 101)",
@@ -65,6 +68,7 @@ CiliumCase build_cilium_case(const io::Scene& s) {
   p.spacing_x = s.real("geometry.spacing_x_ratio") * p.cilium_length;
   p.spacing_y = s.real("geometry.spacing_y_ratio") * p.cilium_length;
   p.viscosity = s.real("fluid.viscosity");
+  p.power_law_index = s.real("fluid.power_law_index");
   p.fluid_density = s.real("fluid.density");
   p.cilium_diameter = s.real("cilium.diameter");
   p.cilium_density = s.real("cilium.density");

@@ -13,6 +13,8 @@ flow::FluidSetup fluid_setup(const LatticeSetup& s, const Resolution& r, bool wi
   f.forcing = with_cilium ? lbm::Forcing::field : lbm::Forcing::uniform;
   f.params.tau = r.tau;
   f.params.mrt_magic = r.mrt_magic;
+  f.viscosity = s.viscosity;
+  f.params.power_law = s.power_law;
   f.faces[4].type = boundary::Type::bounce_back;  // the plate the cilium stands on
   f.faces[5].type = boundary::Type::symmetry;     // mid-plane between the plates
   return f;

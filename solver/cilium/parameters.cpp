@@ -80,8 +80,16 @@ double PhysicalParameters::rho_d() const {
 
 double PhysicalParameters::peak_velocity() const { return reynolds_peak * viscosity / plate_distance; }
 
+double PhysicalParameters::consistency() const {
+  const double n = power_law_index, D = plate_distance;
+  return std::pow(peak_velocity(), 2 - n) * std::pow(D, n) / reynolds_peak;  // eq. 114
+}
+
 double PhysicalParameters::drive_amplitude() const {
-  return 8 * fluid_density * peak_velocity() * viscosity / (plate_distance * plate_distance);
+  const double n = power_law_index, u0 = peak_velocity(), D = plate_distance;
+  if (!power_law()) return 8 * fluid_density * u0 * viscosity / (D * D);  // eq. 102
+  // eq. 115 at the centre: u0 = (A / rho m)^(1/n) n/(n+1) (D/2)^((n+1)/n).
+  return fluid_density * consistency() * std::pow(u0 * (n + 1) / n, n) / std::pow(D / 2, n + 1);
 }
 
 double PhysicalParameters::frequency() const {
@@ -95,6 +103,7 @@ void PhysicalParameters::validate() const {
                          {"viscosity", viscosity}, {"bending", bending}, {"stretching", stretching},
                          {"reynolds_peak", reynolds_peak}})
     require(std::isfinite(v) && v > 0, name, v, "(0, inf)");
+  require(std::isfinite(power_law_index) && power_law_index > 0, "power_law_index", power_law_index, "(0, inf)");
   require(std::isfinite(womersley) && womersley >= 0, "womersley", womersley, "[0, inf) (0 = steady)");
   require(cilium_density > fluid_density || linear_density != LinearDensity::excess, "cilium_density",
           cilium_density, "(fluid_density, inf) with the excess linear density (eq. 50 needs rho_d > 0)");
@@ -108,7 +117,7 @@ LatticeSetup lattice_setup(const PhysicalParameters& p, const Resolution& r) {
   require(r.tau > 0.5, "tau", r.tau, "(0.5, inf)");
   const auto u = units::LatticeUnits::from_tau({p.cilium_length, double(r.cells_per_length)},
                                                p.viscosity, p.fluid_density, r.tau);
-  LatticeSetup s{u, {}, 0, 0, 0, 1, structure::FilamentParameters{}};
+  LatticeSetup s{u, {}, 0, 0, 0, 1, lbm::Viscosity::newtonian, lbm::PowerLaw{}, structure::FilamentParameters{}};
   const double dx = u.dx();
   s.extent = {cells(p.spacing_x, dx, "L_d"), cells(p.spacing_y, dx, "W_d"),
               cells(0.5 * p.plate_distance, dx, "H_d = D/2")};
@@ -116,6 +125,11 @@ LatticeSetup lattice_setup(const PhysicalParameters& p, const Resolution& r) {
   s.peak_velocity = u.to_lattice(p.peak_velocity(), units::dim::velocity);
   s.period = p.womersley > 0 ? 1.0 / u.to_lattice(p.frequency(), units::dim::frequency) : 0.0;
   s.h = std::max(1.0, p.radius() / dx);
+  if (p.power_law()) {
+    s.viscosity = lbm::Viscosity::power_law;
+    s.power_law.n = p.power_law_index;
+    s.power_law.m = u.to_lattice(p.consistency(), units::dim::power_law_consistency(p.power_law_index));
+  }
 
   auto& f = s.filament;
   f.length = r.cells_per_length;

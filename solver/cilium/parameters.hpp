@@ -60,7 +60,12 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
   SpringQuadratic spring_quadratic = SpringQuadratic::stiffening;
   LinearDensity linear_density = LinearDensity::excess;
   double stretching = 1e-7;       // K_s [N]
-  double reynolds_peak = 0.2;     // Re_peak (eq. 100)
+  double reynolds_peak = 0.2;     // Re_peak (eq. 100); Re_PL (eq. 114) when power_law_index != 1
+  // Chapter 5: nu = m gammadot^(n-1) (eq. 108). Choice (the thesis keeps "the other
+  // physical parameters the same as the Newtonian case"): u0 = Re nu / D and f (Wo) use
+  // the Newtonian nu above for every n, m follows from eq. 114 (m = u0^(2-n) D^n / Re_PL,
+  // = nu at n = 1) and A from the steady profile eq. 115 with its centre velocity u0.
+  double power_law_index = 1.0;
   double womersley = 0.6;         // Wo (eq. 100); 0 = steady drive
   bool with_cilium = true;        // false: the reference channel without it
 
@@ -70,6 +75,8 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
   double peak_velocity() const;                // u0 = Re nu / D
   double drive_amplitude() const;              // A = 8 rho u0 nu / D^2 [Pa/m]
   double frequency() const;                    // f = Wo^2 nu / (2 pi D^2) [Hz], 0 if steady
+  bool power_law() const { return power_law_index != 1.0; }
+  double consistency() const;                  // m of eq. 108 [m^2 s^(n-2)] (= nu at n = 1)
   void validate() const;                       // std::invalid_argument naming the parameter
 };
 
@@ -88,6 +95,8 @@ struct LatticeSetup {
   double period = 0;           // steps; 0 = steady
   double peak_velocity = 0;    // u0
   double h = 1;                // delta width, cells
+  lbm::Viscosity viscosity = lbm::Viscosity::newtonian;
+  lbm::PowerLaw power_law;     // lattice units, when viscosity = power_law
   structure::FilamentParameters filament;
 };
 

@@ -62,3 +62,19 @@ TEST(CiliumParameters, BadInputNamesTheParameter) {
   EXPECT_THROW(cilium::lattice_setup(p, r), std::invalid_argument);
   EXPECT_THROW(cilium::linear_density_from_string("heavy"), std::invalid_argument);
 }
+
+TEST(CiliumParameters, PowerLawDriveGivesTheCentreVelocityOfEq115) {
+  for (double n : {0.5, 1.0, 1.5}) {
+    cilium::PhysicalParameters p;
+    p.power_law_index = n;
+    p.reynolds_peak = 0.3;
+    const double D = p.plate_distance, u0 = p.peak_velocity(), m = p.consistency();
+    EXPECT_NEAR(std::pow(u0, 2 - n) * std::pow(D, n) / m, 0.3, 1e-12);  // eq. 114
+    const double centre = std::pow(p.drive_amplitude() / (p.fluid_density * m), 1 / n) * n / (n + 1) *
+                          std::pow(D / 2, (n + 1) / n);  // eq. 115 at z = D/2
+    EXPECT_NEAR(centre / u0, 1.0, 1e-12) << n;
+  }
+  cilium::PhysicalParameters newtonian;
+  newtonian.reynolds_peak = 0.3;
+  EXPECT_NEAR(newtonian.consistency(), newtonian.viscosity, 1e-18);
+}

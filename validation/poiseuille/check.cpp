@@ -21,6 +21,9 @@
 // reported beside it, and MRT with the "magic" Lambda = 3/16 (slip zero) is
 // held to the 1e-3 against the continuous profile.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include "channel.hpp"
 #include "lattice/mrt.hpp"
@@ -36,6 +39,7 @@ struct Result {
   double discrete_error;  // against parabola + the bounce-back slip of Lambda
   double seconds;
   long steps;
+  std::vector<double> u;  // u_x(z) at (0, 0), for Fig. 3.1
 };
 
 // Lambda of the exact bounce-back solution; NaN where no closed form is used
@@ -69,7 +73,9 @@ Result run_channel(lbm::Collision model, int n_along, int H, double tau, double 
   const double err = validation::relative_l2(fluid, 0, 0, parabola);
   const double discrete =
       validation::relative_l2(fluid, 0, 0, [&](int z) { return parabola(z) + slip; });
-  return {err, discrete, clock.seconds(), steps};
+  std::vector<double> u;
+  for (int z = 0; z < H; ++z) u.push_back(fluid.moments(0, 0, z).u[0]);
+  return {err, discrete, clock.seconds(), steps, u};
 }
 
 }  // namespace
@@ -88,6 +94,14 @@ int main(int argc, char** argv) {
     summary.info_row("L2(u - parabola) bgk Re=10", r.error, r.seconds);
     const auto m = run_channel(lbm::Collision::mrt, 2, H, tau, u_max);
     summary.info_row("L2(u - parabola) mrt(thesis rates) Re=10", m.error, m.seconds);
+    // Fig. 3.1: both profiles against eq. 95 (walls half a cell outside the end nodes).
+    std::filesystem::create_directories(summary.options().out_dir);
+    std::ofstream csv(std::filesystem::path(summary.options().out_dir) / "poiseuille_profile.csv");
+    csv << "z_over_H,u_over_umax_bgk,u_over_umax_mrt,u_over_umax_exact\n";
+    for (int z = 0; z < H; ++z) {
+      const double zh = (z + 0.5) / H;
+      csv << zh << ',' << r.u[z] / u_max << ',' << m.u[z] / u_max << ',' << 4 * zh * (1 - zh) << '\n';
+    }
   }
   {
     const auto r = run_channel(lbm::Collision::mrt, along, H, tau, u_max, true);

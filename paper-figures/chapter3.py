@@ -1,0 +1,107 @@
+"""Thesis Fig. 3.1, 3.3b and 3.4b from what the chapter-3 validations wrote
+(Fig. 3.2b/c: paper-figures/pendulum.py).
+
+  poiseuille_profile.csv  validate_poiseuille: BGK and MRT (thesis rates) at Re = 10
+                          against eq. 95                                   -> Fig. 3.1
+  sphere_cd.csv           validate_sphere: C_D(t) over the last period per
+                          resolution, with the unsteady-Stokes reference    -> Fig. 3.3b
+  cilium_grid_tip.csv,    validate_cilium_grid: tip deflection vs time per
+  cilium_grid_profile.csv grid and the final profiles (inset)               -> Fig. 3.4b
+
+usage: /usr/bin/python3 paper-figures/chapter3.py [--results DIR] [--out DIR]
+A missing input skips its figure with a message.
+"""
+import argparse
+import csv
+import os
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def save(fig, out, name):
+    os.makedirs(out, exist_ok=True)
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=200, bbox_inches="tight")
+    print("wrote", os.path.join(out, name + ".png"))
+    plt.close(fig)
+
+
+def grouped(table, key):
+    groups = defaultdict(lambda: defaultdict(list))
+    for i, k in enumerate(table[key]):
+        for col, values in table.items():
+            groups[k][col].append(values[i])
+    return groups
+
+
+def poiseuille(results, out):
+    t = read(os.path.join(results, "poiseuille_profile.csv"))
+    fig, ax = plt.subplots(figsize=(4, 4))
+    ax.plot(t["u_over_umax_exact"], t["z_over_H"], "k-", label="analytic (eq. 95)")
+    ax.plot(t["u_over_umax_bgk"], t["z_over_H"], "o", mfc="none", label="LBM, BGK")
+    ax.plot(t["u_over_umax_mrt"], t["z_over_H"], "x", label="LBM, MRT")
+    ax.set_xlabel("$u / u_{max}$")
+    ax.set_ylabel("$z / H$")
+    ax.set_title("Fig. 3.1: planar Poiseuille flow, Re = 10")
+    ax.legend()
+    save(fig, out, "fig3_1_poiseuille")
+
+
+def sphere(results, out):
+    t = read(os.path.join(results, "sphere_cd.csv"))
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    ref = None
+    for radius, g in sorted(grouped(t, "radius").items()):
+        ax.plot(g["t_over_T"], g["cd"], label=f"IB-LBM, R = {radius:g} cells")
+        ref = g
+    ax.plot(ref["t_over_T"], ref["reference"], "k--", label="unsteady Stokes (reference-data)")
+    ax.set_xlabel("$t / T$")
+    ax.set_ylabel("$C_D$")
+    ax.set_title("Fig. 3.3b: oscillating sphere, Re = 40, $\\varepsilon$ = 4")
+    ax.legend(fontsize=8)
+    save(fig, out, "fig3_3b_sphere_cd")
+
+
+def cilium_grid(results, out):
+    tip = read(os.path.join(results, "cilium_grid_tip.csv"))
+    prof = read(os.path.join(results, "cilium_grid_profile.csv"))
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for n, g in sorted(grouped(tip, "N").items()):
+        ax.plot(g["t_viscous"], g["tip_deflection_over_L"], label=f"$\\Delta x = L/{n:g}$")
+    ax.set_xlabel("$t \\, \\nu / H^2$")
+    ax.set_ylabel("tip deflection $\\delta / L$")
+    ax.set_title("Fig. 3.4b: cilium in steady flow, Re = 0.02")
+    ax.legend(loc="upper left")
+    inset = ax.inset_axes([0.62, 0.1, 0.35, 0.45])
+    for n, g in sorted(grouped(prof, "N").items()):
+        inset.plot(g["x_over_L"], g["z_over_L"], lw=1)
+    inset.set_aspect("equal")
+    inset.set_title("final profiles", fontsize=7)
+    inset.tick_params(labelsize=6)
+    save(fig, out, "fig3_4b_cilium_grid")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--results", default="results/validation")
+    p.add_argument("--out", default="results/figures")
+    a = p.parse_args()
+    for name, draw in (("Fig. 3.1", poiseuille), ("Fig. 3.3b", sphere), ("Fig. 3.4b", cilium_grid)):
+        try:
+            draw(a.results, a.out)
+        except (FileNotFoundError, KeyError) as e:
+            print(f"chapter3.py: {name} skipped: {e}")
+
+
+if __name__ == "__main__":
+    main()

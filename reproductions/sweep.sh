@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# The sweep runner of the chapter 4-6 reproductions.
+# usage: reproductions/sweep.sh BIOFSI CASES PROFILE OUT
+#   BIOFSI   the biofsi program
+#   CASES    a case list: one line per case, "name|scene.ini|--set k=v --set k=v ..."
+#            ('#' lines are comments); paths relative to the list's folder
+#   PROFILE  smoke | quick | thesis: the resolution and cycle control of every case
+#   OUT      results folder: OUT/<name>/ holds each case's run (summary.csv, series.csv, ...)
+# ONLY=name1,name2 restricts the sweep to those cases. Cases run in parallel (JOBS, default: the number of cores, one OpenMP thread
+# each); a case whose summary.csv exists is skipped, so a rerun continues a
+# sweep; a failed case is reported, its folder moved to OUT/failed/, and the
+# others go on. Besides running, it writes OUT/commands.txt (one command per
+# case, for GNU parallel: parallel < commands.txt) and OUT/slurm.sh (a Slurm
+# job array over the same lines) for users who outgrow one machine.
+set -uo pipefail
+biofsi=$(realpath "${1:?usage: sweep.sh BIOFSI CASES PROFILE OUT}")
+cases=$(realpath "${2:?cases file}")
+profile=${3:?profile}
+out=${4:?out}
+jobs=${JOBS:-$(nproc)}
+here=$(dirname "$cases")
+mkdir -p "$out"
+out=$(realpath "$out")
+
+case $profile in
+  smoke)  settings="--set resolution.cells_per_length=10 --set run.min_periods=1 --set run.max_periods=1 --set run.samples_per_period=40" ;;
+  quick)  settings="--set resolution.cells_per_length=10 --set run.min_periods=3 --set run.max_periods=10 --set run.periodic_tolerance=0.02" ;;
+  thesis) settings="--set resolution.cells_per_length=60 --set run.min_periods=3 --set run.max_periods=12 --set run.periodic_tolerance=0.01" ;;
+  *) echo "sweep.sh: PROFILE '$profile' must be smoke, quick or thesis" >&2; exit 2 ;;
+esac
+
+: > "$out/commands.txt"
+pending=()
+while IFS='|' read -r name scene sets; do
+  [[ -z $name || $name == \#* ]] && continue
+  [[ -n ${ONLY:-} && ,$ONLY, != *,$name,* ]] && continue
+  # The run folder is OUT/<name>/<name>: results root OUT/<name>, run id = name.
+  cmd="OMP_NUM_THREADS=1 $biofsi cilium $here/$scene $sets $settings --results $out/$name.run --run-id $name"
+  echo "$cmd" >> "$out/commands.txt"
+  if [[ -s $out/$name/summary.csv ]]; then echo "sweep: $name done already (skipped)"; continue; fi
+  pending+=("$name")
+done < "$cases"
+
+total=$(wc -l < "$out/commands.txt")
+cat > "$out/slurm.sh" <<SLURM
+#!/usr/bin/env bash
+#SBATCH --job-name=biofsi-$(basename "$out")
+#SBATCH --array=1-$total
+#SBATCH --cpus-per-task=1
+# One case per array task: line \$SLURM_ARRAY_TASK_ID of commands.txt.
+eval "\$(sed -n "\${SLURM_ARRAY_TASK_ID}p" "$out/commands.txt")"
+SLURM
+
+run_case() {  # name: runs its command line, then moves the run folder to OUT/<name>
+  local name=$1 line
+  line=$(grep -F -- "--run-id $name" "$out/commands.txt" | head -1)
+  rm -rf "$out/$name.run"
+  if eval "$line" > "$out/$name.log" 2>&1; then
+    rm -rf "$out/$name" && mv "$out/$name.run/"*/"$name" "$out/$name" && rm -rf "$out/$name.run"
+    echo "sweep: $name finished: $(tail -1 "$out/$name.log")"
+  else
+    mkdir -p "$out/failed" && rm -rf "$out/failed/$name" && mv "$out/$name.run" "$out/failed/$name" 2>/dev/null
+    echo "sweep: $name FAILED (see $out/$name.log): $(tail -1 "$out/$name.log")"
+    return 1
+  fi
+}
+export -f run_case
+export out
+
+echo "sweep: ${#pending[@]} of $total cases to run, $jobs at a time ($profile profile) -> $out"
+failed=0
+if [[ ${#pending[@]} -gt 0 ]]; then
+  printf '%s\n' "${pending[@]}" | xargs -P "$jobs" -I{} bash -c 'run_case "$@"' _ {} || failed=1
+fi
+[[ $failed -eq 0 ]] || { echo "sweep: some cases failed (listed above); rerun to retry them"; exit 1; }
