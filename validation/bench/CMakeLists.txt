@@ -23,3 +23,7 @@ endif()
 if(BIOFSI_WITH_PALABOS_BENCH)
   add_subdirectory(palabos)
 endif()
+
+# The IB cost per fluid step of the chapter-4 baseline (issue 3).
+add_executable(biofsi_bench_ibm ibm.cpp)
+target_link_libraries(biofsi_bench_ibm PRIVATE biofsi_cilium)

@@ -149,6 +149,20 @@ else
   note "no ratio: needs both biofsi and Palabos rows at 2 threads/ranks"
 fi
 
+# --- 3b. immersed boundary: cost per fluid step of the chapter-4 cilium ------------------
+ibm=$bench/biofsi_bench_ibm
+if [[ -x $ibm ]]; then
+  if OMP_NUM_THREADS=2 "$ibm" > "$out/ibm.csv" 2> "$out/ibm.log"; then
+    echo
+    echo "== IB cost per fluid step, chapter-4 baseline (target: fraction < 0.10)"
+    column -t -s, "$out/ibm.csv" 2>/dev/null || cat "$out/ibm.csv"
+  else
+    fail "biofsi_bench_ibm" ibm.log
+  fi
+else
+  note "biofsi_bench_ibm not built ($ibm): no IB cost rows"
+fi
+
 # --- 4. DPD: biofsi and, optionally, LAMMPS ------------------------------------------
 # biofsi_bench_dpd is expected to take --threads T and print rows
 #   biofsi,<particles>,<threads>,<particle_steps_per_s>

@@ -1,0 +1,23 @@
+#pragma once
+// One term of the membrane energy E{r_i} (eq. 84). The force on vertex i is
+// F_i = -dE/dr_i (eq. 83), the analytic gradient of the same energy.
+#include <string>
+
+#include <Eigen/Core>
+
+namespace biofsi::membrane {
+
+class EnergyTerm {
+public:
+  virtual ~EnergyTerm() = default;
+  virtual std::string name() const = 0;
+  // Adds F_i = -dE/dr_i to forces (one column per vertex) and returns E at x.
+  virtual double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const = 0;
+  // E at x (by add_forces into scratch: one formula for energy and force).
+  double energy(const Eigen::Matrix3Xd& x) const {
+    Eigen::Matrix3Xd scratch = Eigen::Matrix3Xd::Zero(3, x.cols());
+    return add_forces(x, scratch);
+  }
+};
+
+}  // namespace biofsi::membrane

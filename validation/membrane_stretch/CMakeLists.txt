@@ -1,0 +1,1 @@
+biofsi_validation_case(membrane_stretch LIBS biofsi_membrane QUICK_TIMEOUT 120)
