@@ -3,8 +3,7 @@
 // IMEX sub-steps, spread) against the fluid step it rides on, at the quick
 // resolution (10 cells per L), 20 and the thesis's 60. Prints CSV rows
 //   case,points,fluid_step_s,ib_step_s,fraction
-// (medians of 5 repetitions of `steps` steps, after a warm-up that bends the
-// cilium so lambda and the supports are rebuilt every step as in production).
+// (medians of 5 repetitions of `steps` steps after a short warm-up).
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -25,8 +24,9 @@ void bench(int cells_per_length, long steps) {
   r.cells_per_length = cells_per_length;
   r.tau = 2.0;
   biofsi::cilium::CiliumChannel channel(p, r);
-  // Warm-up at a quarter period's drive so the cilium is moving and bent.
-  channel.steps(std::max(100L, long(channel.setup().period / 8)));
+  // Warm-up: once the cilium moves (from the first step on) its supports and
+  // lambda are rebuilt every step, as in production.
+  channel.steps(20);
   std::vector<double> fluid, ib;
   for (int rep = 0; rep < 5; ++rep) {
     const auto before = channel.coupling().timing();
