@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# make reproduce-chapterN for the sweep chapters (4, 5): every case of
+# reproductions/chapterN/cases.txt through the sweep runner, then the
+# comparison table, the report and the figures (paper-figures/chapterN.py).
+# usage: reproduce_sweep.sh N [BUILD] [PROFILE]   (PROFILE smoke|quick|thesis; JOBS=n)
+# The smoke profile (a minute) runs only the chapter's first case for one period.
+set -euo pipefail
+chapter=${1:?usage: reproduce_sweep.sh N [BUILD] [PROFILE]}
+build=${2:-build}
+profile=${3:-quick}
+root=$(cd "$(dirname "$0")/.." && pwd)
+here=$root/reproductions/chapter$chapter
+out=$root/results/chapter$chapter/$profile
+if [[ $profile == smoke ]]; then
+  export ONLY=${ONLY:-$(grep -v '^#' "$here/cases.txt" | head -1 | cut -d'|' -f1)}
+fi
+start=$(date +%s)
+rc=0
+bash "$root/reproductions/sweep.sh" "$root/$build/solver/biofsi" "$here/cases.txt" "$profile" "$out" || rc=$?
+echo "reproduce-chapter$chapter: sweep took $(( $(date +%s) - start )) s"
+/usr/bin/python3 "$root/paper-figures/chapter$chapter.py" "$out" "$here/REPORT.md" || rc=1
+exit $rc
