@@ -85,8 +85,9 @@ def cilium_grid(results, out):
     inset = ax.inset_axes([0.62, 0.1, 0.35, 0.45])
     for n, g in sorted(grouped(prof, "N").items()):
         inset.plot(g["x_over_L"], g["z_over_L"], lw=1)
-    inset.set_aspect("equal")
-    inset.set_title("final profiles", fontsize=7)
+    inset.set_xlabel("x / L", fontsize=6)
+    inset.set_ylabel("z / L", fontsize=6)
+    inset.set_title("final profiles (x stretched)", fontsize=7)
     inset.tick_params(labelsize=6)
     save(fig, out, "fig3_4b_cilium_grid")
 
