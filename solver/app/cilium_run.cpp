@@ -5,13 +5,30 @@
 
 #include "app/cilium_scene.hpp"
 #include "app/commands.hpp"
+#include <filesystem>
+
 #include "io/run_directory.hpp"
 
 namespace biofsi::app {
 
+namespace {
+// A resume may only change the run control (more cycles, another tolerance;
+// a finished run can so be extended): anything else would continue a
+// different case from this one's state.
+void check_resume_overrides(const CommandLine& cl) {
+  for (const auto& o : cl.overrides)
+    if (o.rfind("run.", 0) != 0)
+      throw UsageError("--resume: --set " + o + ": only run.* keys may change on a resume");
+  if (!std::filesystem::exists(*cl.resume / "checkpoint" / "study.txt"))
+    throw UsageError("--resume " + cl.resume->string() + ": no checkpoint there (checkpoint/study.txt)");
+}
+}  // namespace
+
 int cilium_command(const CommandLine& cl) {
+  if (cl.resume) check_resume_overrides(cl);
   const io::Scene scene = io::Scene::load(cilium_scene_schema(), cl.scene, cl.overrides);
-  const CiliumCase c = build_cilium_case(scene);
+  CiliumCase c = build_cilium_case(scene);
+  c.control.resume = cl.resume.has_value();
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
   std::printf("biofsi cilium: %d x %d x %d cells, tau %.3g, dx %.3g m, dt %.3g s, %.0f steps per period,"
               " h = %.2f cells; cost up to %.3g cell updates (%d periods)\n",
@@ -19,7 +36,9 @@ int cilium_command(const CommandLine& cl) {
               double(s.extent.cells()) * s.period * c.control.max_periods * (c.control.reference ? 2 : 1),
               c.control.max_periods);
   std::fflush(stdout);
-  io::RunDirectory run = io::RunDirectory::create(cl.results, scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+  io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume)
+                                   : io::RunDirectory::create(cl.results, scene,
+                                                              {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
   try {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());

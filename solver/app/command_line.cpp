@@ -33,6 +33,8 @@ po::options_description options_for(const Subcommand& sub) {
   if (sub.takes_scene)
     o.add_options()("scene", po::value<std::string>(), "scene file (INI)")(
         "set", po::value<std::vector<std::string>>()->composing(), "override one scene key: --set key=value");
+  if (sub.command == Command::cilium)
+    o.add_options()("resume", po::value<std::string>(), "continue the run in this folder from its last checkpoint");
   if (sub.takes_run_options)
     o.add_options()("results", po::value<std::string>()->default_value("results"), "results root folder")(
         "run-id", po::value<std::string>(), "run folder name (default: the start time)");
@@ -53,6 +55,14 @@ CommandLine read_options(const Subcommand& sub, const std::vector<std::string>& 
   CommandLine cl;
   cl.command = sub.command;
   if (!sub.takes_scene) return cl;
+  if (vm.count("resume")) {
+    if (vm.count("scene") || vm.count("run-id"))
+      throw UsageError(std::string(sub.name) + ": --resume RUN_DIR takes its scene and id from RUN_DIR");
+    cl.resume = vm["resume"].as<std::string>();
+    cl.scene = *cl.resume / "scene.ini";
+    if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
+    return cl;
+  }
   if (!vm.count("scene")) throw UsageError(std::string(sub.name) + ": missing the scene file (biofsi " + sub.name + " SCENE.ini)");
   cl.scene = vm["scene"].as<std::string>();
   if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
@@ -82,6 +92,8 @@ std::string usage_text() {
        "      print every scene key with its type, default, unit, range and help\n"
        "  biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"
        "      one cilium case (chapters 4-5) run to its periodic state, with the no-cilium reference\n"
+       "  biofsi cilium --resume RUN_DIR [--set run.key=value ...]\n"
+       "      continue an interrupted cilium run from its last whole-cycle checkpoint (bit for bit)\n"
        "  biofsi cilium-keys\n"
        "      print every key of a cilium scene\n"
        "  biofsi --version\n"

@@ -4,6 +4,7 @@
 //   biofsi describe SCENE.ini [--set key=value ...]
 //   biofsi keys
 //   biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
+//   biofsi cilium --resume RUN_DIR [--set run.key=value ...]
 //   biofsi cilium-keys
 //   biofsi help | --help | --version
 #include <filesystem>
@@ -22,6 +23,7 @@ struct CommandLine {
   std::vector<std::string> overrides;  // --set key=value, in order
   std::filesystem::path results = "results";
   std::optional<std::string> run_id;
+  std::optional<std::filesystem::path> resume;  // biofsi cilium --resume RUN_DIR
 };
 
 // A malformed command line: the message says what is wrong.

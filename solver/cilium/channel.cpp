@@ -1,7 +1,11 @@
 #include "cilium/channel.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <stdexcept>
+
+#include "flow/checkpoint.hpp"
 
 namespace biofsi::cilium {
 
@@ -58,6 +62,74 @@ void CiliumChannel::step() {
 
 void CiliumChannel::steps(long n) {
   for (long k = 0; k < n; ++k) step();
+}
+
+}  // namespace biofsi::cilium
+
+namespace biofsi::cilium {
+
+namespace {
+std::filesystem::path with_suffix(const std::filesystem::path& stem, const char* suffix) {
+  return stem.string() + suffix;
+}
+void write_matrix(std::ofstream& out, const Eigen::Matrix3Xd& m) {
+  out.write(reinterpret_cast<const char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
+}
+void read_matrix(std::ifstream& in, Eigen::Matrix3Xd& m, const std::filesystem::path& file) {
+  in.read(reinterpret_cast<char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
+  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
+}
+}  // namespace
+
+void CiliumChannel::save(const std::filesystem::path& stem) const {
+  flow::save_checkpoint(*fluid_, with_suffix(stem, ".fluid"));
+  const auto file = with_suffix(stem, ".cilium");
+  const auto tmp = with_suffix(stem, ".cilium.tmp");
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    const long points = body_ ? long(body_->filament().points()) : 0;
+    out.write(reinterpret_cast<const char*>(&step_), sizeof step_);
+    out.write(reinterpret_cast<const char*>(&points), sizeof points);
+    if (body_) {
+      const auto& f = body_->filament();
+      write_matrix(out, f.positions());
+      write_matrix(out, f.velocities());
+      write_matrix(out, f.reference_positions());
+      const double t = f.time();
+      out.write(reinterpret_cast<const char*>(&t), sizeof t);
+    }
+    if (!out) throw std::runtime_error("cilium checkpoint " + tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+void CiliumChannel::load(const std::filesystem::path& stem) {
+  flow::load_checkpoint(*fluid_, with_suffix(stem, ".fluid"));
+  const auto file = with_suffix(stem, ".cilium");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": cannot open the file");
+  long points = 0;
+  in.read(reinterpret_cast<char*>(&step_), sizeof step_);
+  in.read(reinterpret_cast<char*>(&points), sizeof points);
+  const long expected = body_ ? long(body_->filament().points()) : 0;
+  if (!in || points != expected)
+    throw std::runtime_error("cilium checkpoint " + file.string() + ": holds " + std::to_string(points) +
+                             " cilium points, this channel has " + std::to_string(expected));
+  if (!body_) return;
+  auto& f = body_->filament();
+  Eigen::Matrix3Xd x(3, points), u(3, points), ref(3, points);
+  read_matrix(in, x, file);
+  read_matrix(in, u, file);
+  read_matrix(in, ref, file);
+  double t = 0;
+  in.read(reinterpret_cast<char*>(&t), sizeof t);
+  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
+  f.set_state(x, u);
+  f.set_reference_positions(ref);
+  f.set_time(t);
+  auto& pts = coupling_->body(0);
+  pts.position = x;
+  pts.velocity = u;
 }
 
 }  // namespace biofsi::cilium

@@ -5,6 +5,7 @@
 // coupled in the order of thesis Fig. 2.7. Without the cilium the same
 // channel runs the uniform-force kernel (no IB work at all): the reference
 // for the WSS and OSI comparisons.
+#include <filesystem>
 #include <memory>
 #include <optional>
 
@@ -30,6 +31,13 @@ public:
 
   void step();
   void steps(long n);
+
+  // Checkpoints: `stem`.fluid (flow/checkpoint.hpp) and `stem`.cilium (the
+  // filament's positions, velocities, reference and time, and the step
+  // count), so a loaded channel continues bit for bit. load() needs a channel
+  // built from the same parameters; it throws naming the file otherwise.
+  void save(const std::filesystem::path& stem) const;
+  void load(const std::filesystem::path& stem);
 
   flow::Fluid& fluid() { return *fluid_; }
   const flow::Fluid& fluid() const { return *fluid_; }

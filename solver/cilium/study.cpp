@@ -43,6 +43,50 @@ double cycle_change(const Cycle& a, const Cycle& b) {
   return amp > 0 ? d / amp : 0;
 }
 
+// The study's own part of a checkpoint: cycles done, samples taken, and the
+// last cycle's tip trajectory (for the next periodicity test), in full precision.
+struct StudyCheckpoint {
+  int periods = 0;
+  long sample = 0;
+  std::vector<double> deflection;
+};
+
+void save_study(const std::filesystem::path& dir, const StudyCheckpoint& c) {
+  const auto tmp = dir / "study.txt.tmp";
+  {
+    std::ofstream out(tmp);
+    out.precision(17);
+    out << c.periods << ' ' << c.sample << ' ' << c.deflection.size() << '\n';
+    for (double d : c.deflection) out << d << '\n';
+    if (!out) throw std::runtime_error("checkpoint " + tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, dir / "study.txt");
+}
+
+StudyCheckpoint load_study(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "study.txt");
+  StudyCheckpoint c;
+  std::size_t n = 0;
+  if (!(in >> c.periods >> c.sample >> n))
+    throw std::runtime_error("resume: no readable checkpoint " + (dir / "study.txt").string());
+  c.deflection.resize(n);
+  for (double& d : c.deflection)
+    if (!(in >> d)) throw std::runtime_error("resume: truncated " + (dir / "study.txt").string());
+  return c;
+}
+
+// Keeps the header and the rows of the cycles before `cycles` (column 0 = cycle).
+void truncate_series(const std::filesystem::path& file, int cycles) {
+  std::ifstream in(file);
+  std::string line, kept;
+  std::getline(in, line);
+  kept = line + '\n';
+  while (std::getline(in, line))
+    if (std::stod(line.substr(0, line.find(','))) < cycles) kept += line + '\n';
+  in.close();
+  std::ofstream(file, std::ios::trunc) << kept;
+}
+
 void check_stable(const flow::Fluid& fluid, long step, const char* which) {
   const auto inst = fluid.find_instability(0.3);
   if (inst.found) throw std::runtime_error(std::string(which) + ": " + inst.describe(step));
@@ -100,18 +144,27 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   const double T = setup.period, L = setup.filament.length;
   const double stress_scale = setup.units.scale(units::dim::pressure);
   const int S = control.samples_per_period;
-  std::filesystem::create_directories(out);
+  std::filesystem::create_directories(out / "checkpoint");
+  StudyCheckpoint resumed;
+  if (control.resume) {
+    resumed = load_study(out / "checkpoint");
+    channel.load(out / "checkpoint" / "cilium");
+    if (reference) reference->load(out / "checkpoint" / "reference");
+    truncate_series(out / "series.csv", resumed.periods);
+  }
   io::CsvWriter series(out / "series.csv",
                        {"cycle", "t_over_T", "drive_over_A", "tip_deflection_over_L", "tip_angular_speed_rad_per_T",
                         "height_over_L", "basal_angle_deg", "max_curvature_L", "mts_location_over_L", "curvature_A_L",
-                        "curvature_B_L", "curvature_C_L", "stretch_state", "wss_mean_Pa", "wss_mean_reference_Pa"});
+                        "curvature_B_L", "curvature_C_L", "stretch_state", "wss_mean_Pa", "wss_mean_reference_Pa"},
+                       {}, control.resume ? io::CsvMode::append : io::CsvMode::truncate);
   io::ProgressLine progress("cilium Re=" + std::to_string(physical.reynolds_peak) + " Wo=" + std::to_string(physical.womersley),
                             std::uint64_t(std::ceil(control.max_periods * T)), stderr,
                             control.progress ? std::nullopt : std::optional<bool>(false));
   StudyResult result;
   Cycle previous, current;
-  long sample = 0;
-  for (int cycle = 0; cycle < control.max_periods; ++cycle) {
+  long sample = resumed.sample;
+  previous.deflection = resumed.deflection;
+  for (int cycle = resumed.periods; cycle < control.max_periods; ++cycle) {
     current = Cycle{};
     for (int k = 0; k < S; ++k) {
       ++sample;
@@ -150,14 +203,21 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
     }
     check_stable(channel.fluid(), channel.step_count(), "cilium channel");
     result.periods = cycle + 1;
-    const double change = cycle > 0 ? cycle_change(previous, current) : INFINITY;
+    const double change = previous.deflection.empty() ? INFINITY : cycle_change(previous, current);
     result.values["cycle_to_cycle_change"] = change;
     previous = current;
+    // The state a resume continues from (also to extend a finished run).
+    channel.save(out / "checkpoint" / "cilium");
+    if (reference) reference->save(out / "checkpoint" / "reference");
+    save_study(out / "checkpoint", {result.periods, sample, current.deflection});
     if (result.periods >= control.min_periods && change < control.periodic_tolerance) {
       result.periodic = true;
       break;
     }
   }
+  if (previous.samples.empty())
+    throw std::runtime_error("resume: the checkpoint is already at run.max_periods = " +
+                             std::to_string(control.max_periods) + "; nothing left to run");
   progress.finish();
   const Cycle& c = previous;  // the recorded cycle
   write_profiles(out / "profiles.csv", c, L);

@@ -8,7 +8,8 @@
 //   series.csv    every sample of every cycle (drive, cilium measures, WSS)
 //   profiles.csv  cilium snapshots of the recorded cycle (Fig. 4.2, 4.3)
 //   osi.csv       OSI (eq. 105) and mean WSS on the bottom wall over it (Fig. 4.12)
-//   summary.csv   quantity,value,unit: ranges, means, phase lags, WSS decrease, ...
+//   summary.csv   value,quantity: ranges, means, phase lags, WSS decrease, ...
+//   checkpoint/   the state after the last whole cycle (see StudyControl::resume)
 #include <filesystem>
 #include <map>
 #include <string>
@@ -24,6 +25,12 @@ struct StudyControl {
   int profiles_per_period = 10;
   bool reference = true;             // run the no-cilium channel beside it
   bool progress = true;              // a progress line on stderr (when a terminal)
+  // Every cycle ends with a checkpoint in out/checkpoint/ (both channels, the
+  // cycle count, the last cycle's tip trajectory). resume = true continues
+  // from it: series.csv keeps the rows of the checkpointed cycles and the run
+  // goes on bit for bit as if never interrupted (with a larger max_periods it
+  // extends a finished run).
+  bool resume = false;
   void validate() const;
 };
 

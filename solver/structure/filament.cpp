@@ -132,6 +132,13 @@ void Filament::set_state(const Points& positions, const Points& velocities) {
   u_ = velocities;
 }
 
+void Filament::set_reference_positions(const Points& reference) {
+  if (reference.cols() != n_ + 1 || !reference.allFinite())
+    throw std::invalid_argument("Filament::set_reference_positions: expected " + std::to_string(n_ + 1) +
+                                " finite points, got " + std::to_string(reference.cols()));
+  x_ref_ = reference;
+}
+
 void Filament::set_uniform_external_force_density(const Eigen::Vector3d& f) {
   f_ext_.colwise() = f;
 }

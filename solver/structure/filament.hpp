@@ -119,6 +119,8 @@ public:
   void set_time(double t) { time_ = t; }
   // Makes the current positions the reference for the tip deflection.
   void reset_reference() { x_ref_ = x_; }
+  // Restores a saved reference (checkpoints); the column count must match.
+  void set_reference_positions(const Points& reference);
 
   // External force per unit length [N/m] on each point, set by the caller (hydrodynamic
   // force, gravity rho g, ...); held constant through step()/advance().

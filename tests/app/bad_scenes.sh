@@ -60,6 +60,17 @@ group_cilium() {
   awk -F, 'NR > 1 { if ($4 > 1e-3) p = 1; if ($4 < -1e-3) n = 1 } END { exit !(p && n) }' "$dir/series.csv" \
     || { fail "cilium smoke: the tip did not swing both ways"; return; }
   pass "cilium smoke"
+  # Resume: 2 cycles in one go against 1 cycle then --resume to 2: the same series, bit for bit.
+  local never="--set run.periodic_tolerance=1e-300 --set run.min_periods=1"
+  "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id whole $never --set run.max_periods=2 >/dev/null 2>&1 \
+    && "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id part $never --set run.max_periods=1 >/dev/null 2>&1 \
+    && "$biofsi" cilium --resume "$results/smoke/part" --set run.max_periods=2 >/dev/null 2>"$work/err" \
+    || { fail "cilium resume: a run failed ($(tail -c 300 "$work/err"))"; return; }
+  if cmp -s "$results/smoke/whole/series.csv" "$results/smoke/part/series.csv" \
+     && [[ $(wc -l <"$results/smoke/part/series.csv") -eq 41 ]]; then pass "cilium resume bit for bit"
+  else fail "cilium resume: series.csv differs from the uninterrupted run"; fi
+  expect_bad cilium_resume_physics "only run.* keys may change on a resume" \
+    cilium --resume "$results/smoke/part" --set flow.womersley=1.0
 }
 
 group_bad() {
