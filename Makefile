@@ -42,6 +42,7 @@ bench: build
 
 stress: build
 	$(BUILD)/validation/stress/biofsi_stress results/stress
+	$(BUILD)/validation/stress/biofsi_filament_stress results/stress
 	$(PYTHON) paper-figures/stability_map.py results/stress/stability.csv
 
 demo: build
