@@ -18,5 +18,9 @@ start=$(date +%s)
 rc=0
 bash "$root/reproductions/sweep.sh" "$root/$build/solver/biofsi" "$here/cases.txt" "$profile" "$out" || rc=$?
 echo "reproduce-chapter$chapter: sweep took $(( $(date +%s) - start )) s"
-/usr/bin/python3 "$root/paper-figures/chapter$chapter.py" "$out" "$here/REPORT.md" || rc=1
+# The committed report (reproductions/chapterN/REPORT.md) is the quick or thesis one;
+# a smoke run keeps its report beside its results.
+report=$here/REPORT.md
+[[ $profile == smoke ]] && report=$out/REPORT.md
+/usr/bin/python3 "$root/paper-figures/chapter$chapter.py" "$out" "$report" || rc=1
 exit $rc
