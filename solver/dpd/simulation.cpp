@@ -125,6 +125,7 @@ void Simulation::evaluate_forces() {
   if (list_is_stale()) rebuild_neighbour_list();
   pair_forces();
   add_body_forces();
+  if (hook_) hook_(p_);
   forces_current_ = true;
 }
 

@@ -31,6 +31,11 @@ public:
   // Stops mobile particles from entering phi > 0 of the geometry: a particle that crossed
   // phi = 0 is mirrored back and its velocity reversed (bounce-back, no slip). nullptr: none.
   void set_reflecting_boundary(std::shared_ptr<const WallGeometry> geometry);
+  // Forces of other models (a cell membrane on its vertex particles, adhesion bonds):
+  // called after the pair and body forces at every force evaluation, it adds to
+  // particles.fx/fy/fz (find particles by id: the order changes). Empty: none.
+  using ForceHook = std::function<void(Particles&)>;
+  void set_external_forces(ForceHook hook) { hook_ = std::move(hook); forces_current_ = false; }
 
   void step();
   void run(long steps);
@@ -70,6 +75,7 @@ private:
   NeighbourList list_;
   Vec3 body_force_ = Vec3::Zero();
   std::function<Vec3(const Vec3&)> field_;
+  ForceHook hook_;
   std::shared_ptr<const WallGeometry> wall_;
   long step_ = 0;
   long builds_ = 0;

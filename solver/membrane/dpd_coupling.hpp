@@ -2,9 +2,8 @@
 // Membrane vertices as DPD particles: the vertices are particles of the DPD system
 // (thesis section 2.7, "a spring-based network model is integrated into the DPD"), held by
 // their stable ids because dpd::Simulation reorders particles. These helpers gather the
-// vertex positions and add the membrane forces to the particles' force arrays. The DPD
-// Simulation has no per-particle force hook yet (only a body-force field), so calling
-// add_forces_to_particles between its force evaluation and velocity update needs one.
+// vertex positions and add the membrane forces to the particles' force arrays, from
+// dpd::Simulation::set_external_forces (called at every force evaluation).
 // Positions are taken as stored: a membrane that crosses a periodic face must be unwrapped
 // first (positions_unwrapped).
 #include <cstdint>

@@ -98,3 +98,30 @@ TEST(DpdForces, TotalMomentumConservedWithoutBodyForceOrWalls) {
   EXPECT_LT((p1 - p0).norm(), 1e-9) << p1.transpose() << " vs " << p0.transpose();
   EXPECT_GT(p0.x(), 100.0);
 }
+
+// The external-force hook (membrane, adhesion): an equal-and-opposite pair added to two
+// particles keeps the momentum; a net force G on one particle (by id) adds G t exactly.
+TEST(DpdForces, ExternalForceHookActsOnParticlesById) {
+  Parameters par;
+  const Box box(Vec3(6, 6, 6));
+  Particles start = random_fluid(box, 3.0, 1.0, 1.0, 11);
+  const Vec3 p0 = total_momentum(start, 1.0);
+  const Vec3 G(0.5, -0.25, 1.0);
+  const std::uint32_t target = start.id[7];
+  auto find = [](const Particles& p, std::uint32_t id) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.id[i] == id) return i;
+    return std::size_t(-1);
+  };
+  Simulation sim(box, par, start);
+  long calls = 0;
+  sim.set_external_forces([&](Particles& p) {
+    ++calls;
+    const std::size_t i = find(p, target);
+    p.fx[i] += G.x(), p.fy[i] += G.y(), p.fz[i] += G.z();
+  });
+  sim.run(200);
+  const Vec3 p1 = total_momentum(sim.particles(), 1.0);
+  EXPECT_LT((p1 - p0 - G * sim.time()).norm(), 1e-9) << (p1 - p0).transpose();
+  EXPECT_EQ(calls, 201);  // the first evaluation plus one per step
+}
