@@ -12,7 +12,6 @@ usage: /usr/bin/python3 paper-figures/chapter3.py [--results DIR] [--out DIR]
 A missing input skips its figure with a message.
 """
 import argparse
-import csv
 import os
 from collections import defaultdict
 
@@ -21,19 +20,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
-
-
-def save(fig, out, name):
-    os.makedirs(out, exist_ok=True)
-    for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=200, bbox_inches="tight")
-    print("wrote", os.path.join(out, name + ".png"))
-    plt.close(fig)
+from figure_io import read_columns as read, save  # noqa: E402
 
 
 def grouped(table, key):

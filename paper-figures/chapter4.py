@@ -628,13 +628,7 @@ of the wall (> 0.5), MTS propagation {get('mts_location_max_over_L'):.2f} L (0.5
 
 
 def main(argv):
-    if len(argv) != 3:
-        sys.exit("usage: chapter4.py RESULTS_DIR REPORT_PATH")
-    results_dir, report_path = argv[1], argv[2]
-    profile = os.path.basename(os.path.normpath(results_dir))
-    cases, missing = cc.load_cases(results_dir, "chapter4")
-    print(f"chapter4: {len(cases)} finished cases, missing: {', '.join(missing) or 'none'}")
-    cmp = cc.Comparison(profile)
+    results_dir, report_path, cases, missing, cmp = cc.start(argv, "chapter4")
     setup_section(cmp, cases)
     if "baseline" in cases:
         baseline_rows(cmp, cases["baseline"])

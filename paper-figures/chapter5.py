@@ -218,14 +218,8 @@ REASONS = """\
 
 
 def main(argv):
-    if len(argv) != 3:
-        sys.exit("usage: chapter5.py RESULTS_DIR REPORT_PATH")
-    results_dir, report_path = argv[1], argv[2]
-    profile = os.path.basename(os.path.normpath(results_dir))
-    cases, missing = cc.load_cases(results_dir, "chapter5")
-    print(f"chapter5: {len(cases)} finished cases, missing: {', '.join(missing) or 'none'}")
+    results_dir, report_path, cases, missing, cmp = cc.start(argv, "chapter5")
     members, ns = power_law_cases(cases)
-    cmp = cc.Comparison(profile)
     cc.clear_figures(os.path.join(results_dir, "figures"), "fig5_")
     if members:
         v = measures(members)

@@ -10,6 +10,7 @@ import csv
 import json
 import math
 import os
+import sys
 
 import matplotlib
 
@@ -17,9 +18,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import figure_io  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 THESIS_CELLS_PER_LENGTH = 60
+
+
+def save(fig, out_dir, name):
+    figure_io.save(fig, out_dir, name, dpi=150)
 
 
 # ---------------------------------------------------------------- reading a case
@@ -163,6 +170,17 @@ def periodicity_text(cases):
 def transient_note(case):
     """A note suffix for a case whose run stopped before it was periodic."""
     return "" if case.value("periodic", 1.0) == 1.0 else " (NOT periodic: the recorded cycle still carries the start-up transient)"
+
+
+def start(argv, chapter):
+    """The shared opening of chapterN.py RESULTS_DIR REPORT_PATH: the finished cases, the
+    missing ones and an empty comparison for the results folder's profile."""
+    if len(argv) != 3:
+        sys.exit(f"usage: {chapter}.py RESULTS_DIR REPORT_PATH")
+    results_dir, report_path = argv[1], argv[2]
+    cases, missing = load_cases(results_dir, chapter)
+    print(f"{chapter}: {len(cases)} finished cases, missing: {', '.join(missing) or 'none'}")
+    return results_dir, report_path, cases, missing, Comparison(os.path.basename(os.path.normpath(results_dir)))
 
 
 def load_cases(results_dir, chapter):
@@ -636,14 +654,6 @@ def clear_figures(folder, prefix):
         for f in os.listdir(folder):
             if f.startswith(prefix) and f.endswith((".png", ".pdf")):
                 os.remove(os.path.join(folder, f))
-
-
-def save(fig, out_dir, name):
-    os.makedirs(out_dir, exist_ok=True)
-    for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
-    plt.close(fig)
-    print("wrote", os.path.join(out_dir, name + ".{png,pdf}"))
 
 
 def draw_superposition(ax, case, title=None, scale=1.0):

@@ -4,7 +4,6 @@ backward stroke coloured apart, with the tip trajectory (thesis Fig. 4.2).
 Right: the tip deflection and the normalised pressure-gradient signal against
 t/T (Fig. 4.5a). usage: /usr/bin/python3 paper-figures/demo_cilium.py RUN_DIR
 """
-import csv
 import os
 import sys
 
@@ -13,11 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def columns(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+from figure_io import read_columns as columns  # noqa: E402
 
 
 def main(run):

@@ -17,14 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def save(fig, out_dir, name):
-    os.makedirs(out_dir, exist_ok=True)
-    for ext in ("png", "pdf"):
-        path = os.path.join(out_dir, f"{name}.{ext}")
-        fig.savefig(path, dpi=200, bbox_inches="tight")
-        print("wrote", path)
-    plt.close(fig)
+from figure_io import save  # noqa: E402
 
 
 def swing_figure(results, out_dir):

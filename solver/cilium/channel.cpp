@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "flow/checkpoint.hpp"
+#include "io/atomic_file.hpp"
 
 namespace biofsi::cilium {
 
@@ -22,6 +23,17 @@ flow::FluidSetup fluid_setup(const LatticeSetup& s, const Resolution& r, bool wi
   f.faces[4].type = boundary::Type::bounce_back;  // the plate the cilium stands on
   f.faces[5].type = boundary::Type::symmetry;     // mid-plane between the plates
   return f;
+}
+
+std::filesystem::path with_suffix(const std::filesystem::path& stem, const char* suffix) {
+  return stem.string() + suffix;
+}
+void write_matrix(std::ostream& out, const Eigen::Matrix3Xd& m) {
+  out.write(reinterpret_cast<const char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
+}
+void read_matrix(std::ifstream& in, Eigen::Matrix3Xd& m, const std::filesystem::path& file) {
+  in.read(reinterpret_cast<char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
+  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
 }
 }  // namespace
 
@@ -64,43 +76,20 @@ void CiliumChannel::steps(long n) {
   for (long k = 0; k < n; ++k) step();
 }
 
-}  // namespace biofsi::cilium
-
-namespace biofsi::cilium {
-
-namespace {
-std::filesystem::path with_suffix(const std::filesystem::path& stem, const char* suffix) {
-  return stem.string() + suffix;
-}
-void write_matrix(std::ofstream& out, const Eigen::Matrix3Xd& m) {
-  out.write(reinterpret_cast<const char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
-}
-void read_matrix(std::ifstream& in, Eigen::Matrix3Xd& m, const std::filesystem::path& file) {
-  in.read(reinterpret_cast<char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
-  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
-}
-}  // namespace
-
 void CiliumChannel::save(const std::filesystem::path& stem) const {
   flow::save_checkpoint(*fluid_, with_suffix(stem, ".fluid"));
-  const auto file = with_suffix(stem, ".cilium");
-  const auto tmp = with_suffix(stem, ".cilium.tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
+  io::write_file_atomically(with_suffix(stem, ".cilium"), [&](std::ostream& out) {
     const long points = body_ ? long(body_->filament().points()) : 0;
     out.write(reinterpret_cast<const char*>(&step_), sizeof step_);
     out.write(reinterpret_cast<const char*>(&points), sizeof points);
-    if (body_) {
-      const auto& f = body_->filament();
-      write_matrix(out, f.positions());
-      write_matrix(out, f.velocities());
-      write_matrix(out, f.reference_positions());
-      const double t = f.time();
-      out.write(reinterpret_cast<const char*>(&t), sizeof t);
-    }
-    if (!out) throw std::runtime_error("cilium checkpoint " + tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, file);
+    if (!body_) return;
+    const auto& f = body_->filament();
+    write_matrix(out, f.positions());
+    write_matrix(out, f.velocities());
+    write_matrix(out, f.reference_positions());
+    const double t = f.time();
+    out.write(reinterpret_cast<const char*>(&t), sizeof t);
+  });
 }
 
 void CiliumChannel::load(const std::filesystem::path& stem) {

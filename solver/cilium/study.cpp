@@ -12,6 +12,7 @@
 #include "analysis/wall_shear.hpp"
 #include "cilium/channel.hpp"
 #include "cilium/measures.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/progress.hpp"
 
@@ -22,11 +23,18 @@ namespace {
 using boundary::Face;
 
 struct Cycle {  // the samples of one period
-  std::vector<double> t, drive, deflection, tas, height, basal, curv_a, curv_b, curv_c, wss, wss_ref;
-  analysis::OsiAccumulator osi;
-  std::vector<std::array<double, 2>> profile_times;  // (t, sample index) of the snapshots
-  std::vector<Eigen::Matrix3Xd> profiles;
   std::vector<CiliumSample> samples;
+  std::vector<double> t, drive, wss, wss_ref;  // per sample, beside the cilium's measures
+  analysis::OsiAccumulator osi;
+  std::vector<double> profile_times;           // t of the snapshots
+  std::vector<Eigen::Matrix3Xd> profiles;
+  // One measure of every sample, e.g. column(&CiliumSample::height).
+  std::vector<double> column(double CiliumSample::*measure) const {
+    std::vector<double> v;
+    v.reserve(samples.size());
+    for (const auto& s : samples) v.push_back(s.*measure);
+    return v;
+  }
 };
 
 double max_abs(const std::vector<double>& v) {
@@ -36,10 +44,11 @@ double max_abs(const std::vector<double>& v) {
 }
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
 
-double cycle_change(const Cycle& a, const Cycle& b) {
+// max |a - b| / max |b| of two cycles' tip trajectories.
+double cycle_change(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0;
-  for (std::size_t k = 0; k < a.deflection.size(); ++k) d = std::max(d, std::abs(a.deflection[k] - b.deflection[k]));
-  const double amp = max_abs(b.deflection);
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  const double amp = max_abs(b);
   return amp > 0 ? d / amp : 0;
 }
 
@@ -52,15 +61,11 @@ struct StudyCheckpoint {
 };
 
 void save_study(const std::filesystem::path& dir, const StudyCheckpoint& c) {
-  const auto tmp = dir / "study.txt.tmp";
-  {
-    std::ofstream out(tmp);
+  io::write_file_atomically(dir / "study.txt", [&](std::ostream& out) {
     out.precision(17);
     out << c.periods << ' ' << c.sample << ' ' << c.deflection.size() << '\n';
     for (double d : c.deflection) out << d << '\n';
-    if (!out) throw std::runtime_error("checkpoint " + tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, dir / "study.txt");
+  });
 }
 
 StudyCheckpoint load_study(const std::filesystem::path& dir) {
@@ -97,7 +102,7 @@ void write_profiles(const std::filesystem::path& file, const Cycle& c, double L)
   for (std::size_t k = 0; k < c.profiles.size(); ++k) {
     const auto& x = c.profiles[k];
     for (Eigen::Index i = 0; i < x.cols(); ++i)
-      w.row({c.profile_times[k][0], double(i) / double(x.cols() - 1), (x(0, i) - x(0, 0)) / L,
+      w.row({c.profile_times[k], double(i) / double(x.cols() - 1), (x(0, i) - x(0, 0)) / L,
              (x(1, i) - x(1, 0)) / L, (x(2, i) - x(2, 0)) / L});
   }
 }
@@ -163,7 +168,7 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   StudyResult result;
   Cycle previous, current;
   long sample = resumed.sample;
-  previous.deflection = resumed.deflection;
+  std::vector<double> previous_deflection = resumed.deflection;  // of the last whole cycle
   for (int cycle = resumed.periods; cycle < control.max_periods; ++cycle) {
     current = Cycle{};
     for (int k = 0; k < S; ++k) {
@@ -183,33 +188,28 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
       series.row({double(cycle), t, drive, cs.tip_deflection, cs.tip_angular_speed, cs.height, cs.basal_angle_deg,
                   cs.max_curvature, cs.mts_location, cs.curvature_a, cs.curvature_b, cs.curvature_c,
                   double(cs.stretch_state), wss, wss_ref});
+      current.samples.push_back(cs);
       current.t.push_back(t);
       current.drive.push_back(drive);
-      current.deflection.push_back(cs.tip_deflection);
-      current.tas.push_back(cs.tip_angular_speed);
-      current.height.push_back(cs.height);
-      current.basal.push_back(cs.basal_angle_deg);
-      current.curv_a.push_back(cs.curvature_a);
-      current.curv_b.push_back(cs.curvature_b);
-      current.curv_c.push_back(cs.curvature_c);
       current.wss.push_back(wss);
       current.wss_ref.push_back(wss_ref);
-      current.samples.push_back(cs);
       current.osi.add(wss_field, T / S);
       if (k % std::max(1, S / control.profiles_per_period) == 0) {
-        current.profile_times.push_back({t, double(k)});
+        current.profile_times.push_back(t);
         current.profiles.push_back(channel.filament().positions());
       }
     }
     check_stable(channel.fluid(), channel.step_count(), "cilium channel");
     result.periods = cycle + 1;
-    const double change = previous.deflection.empty() ? INFINITY : cycle_change(previous, current);
+    const auto deflection = current.column(&CiliumSample::tip_deflection);
+    const double change = previous_deflection.empty() ? INFINITY : cycle_change(previous_deflection, deflection);
     result.values["cycle_to_cycle_change"] = change;
-    previous = current;
+    previous = std::move(current);
+    previous_deflection = deflection;
     // The state a resume continues from (also to extend a finished run).
     channel.save(out / "checkpoint" / "cilium");
     if (reference) reference->save(out / "checkpoint" / "reference");
-    save_study(out / "checkpoint", {result.periods, sample, current.deflection});
+    save_study(out / "checkpoint", {result.periods, sample, deflection});
     if (result.periods >= control.min_periods && change < control.periodic_tolerance) {
       result.periodic = true;
       break;
@@ -222,27 +222,31 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   const Cycle& c = previous;  // the recorded cycle
   write_profiles(out / "profiles.csv", c, L);
   write_osi(out / "osi.csv", c, setup.extent.nx, setup.extent.ny, stress_scale);
+  const auto deflection = c.column(&CiliumSample::tip_deflection), tas = c.column(&CiliumSample::tip_angular_speed);
+  const auto height = c.column(&CiliumSample::height), basal = c.column(&CiliumSample::basal_angle_deg);
+  const auto curv_a = c.column(&CiliumSample::curvature_a), curv_b = c.column(&CiliumSample::curvature_b),
+             curv_c = c.column(&CiliumSample::curvature_c);
 
   auto& v = result.values;
   v["periods"] = result.periods;
   v["periodic"] = result.periodic;
-  v["max_tip_deflection_over_L"] = *std::max_element(c.deflection.begin(), c.deflection.end());
-  v["min_tip_deflection_over_L"] = *std::min_element(c.deflection.begin(), c.deflection.end());
-  v["max_height_over_L"] = *std::max_element(c.height.begin(), c.height.end());
-  v["min_height_over_L"] = *std::min_element(c.height.begin(), c.height.end());
-  v["mean_height_over_L"] = mean(c.height);
-  v["max_basal_angle_deg"] = *std::max_element(c.basal.begin(), c.basal.end());
-  v["min_basal_angle_deg"] = *std::min_element(c.basal.begin(), c.basal.end());
-  v["max_tip_angular_speed_rad_per_T"] = max_abs(c.tas);
-  v["phase_lag_tip_deflection_deg"] = phase_lag_deg(c.t, c.deflection);
-  v["phase_lag_tip_angular_speed_deg"] = phase_lag_deg(c.t, c.tas);
-  v["phase_lag_curvature_A_deg"] = phase_lag_deg(c.t, c.curv_a);
-  v["phase_lag_curvature_B_deg"] = phase_lag_deg(c.t, c.curv_b);
-  v["phase_lag_curvature_C_deg"] = phase_lag_deg(c.t, c.curv_c);
-  v["max_curvature_A_L"] = max_abs(c.curv_a);
-  v["max_curvature_B_L"] = max_abs(c.curv_b);
-  v["max_curvature_C_L"] = max_abs(c.curv_c);
-  v["mean_curvature_A_L"] = mean(std::vector<double>(c.curv_a.begin(), c.curv_a.end()));
+  v["max_tip_deflection_over_L"] = *std::max_element(deflection.begin(), deflection.end());
+  v["min_tip_deflection_over_L"] = *std::min_element(deflection.begin(), deflection.end());
+  v["max_height_over_L"] = *std::max_element(height.begin(), height.end());
+  v["min_height_over_L"] = *std::min_element(height.begin(), height.end());
+  v["mean_height_over_L"] = mean(height);
+  v["max_basal_angle_deg"] = *std::max_element(basal.begin(), basal.end());
+  v["min_basal_angle_deg"] = *std::min_element(basal.begin(), basal.end());
+  v["max_tip_angular_speed_rad_per_T"] = max_abs(tas);
+  v["phase_lag_tip_deflection_deg"] = phase_lag_deg(c.t, deflection);
+  v["phase_lag_tip_angular_speed_deg"] = phase_lag_deg(c.t, tas);
+  v["phase_lag_curvature_A_deg"] = phase_lag_deg(c.t, curv_a);
+  v["phase_lag_curvature_B_deg"] = phase_lag_deg(c.t, curv_b);
+  v["phase_lag_curvature_C_deg"] = phase_lag_deg(c.t, curv_c);
+  v["max_curvature_A_L"] = max_abs(curv_a);
+  v["max_curvature_B_L"] = max_abs(curv_b);
+  v["max_curvature_C_L"] = max_abs(curv_c);
+  v["mean_curvature_A_L"] = mean(curv_a);
   double mts_min = 1, mts_max = 0, states = 0;
   for (const auto& s : c.samples) {
     mts_min = std::min(mts_min, s.mts_location);
@@ -252,7 +256,7 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   v["mts_location_min_over_L"] = mts_min;
   v["mts_location_max_over_L"] = mts_max;
   v["max_stretch_state"] = states;
-  v["stroke_asymmetry_tip_deflection"] = stroke_asymmetry(c.deflection);
+  v["stroke_asymmetry_tip_deflection"] = stroke_asymmetry(deflection);
   v["mean_wss_Pa"] = mean(c.wss);
   if (reference) {
     v["mean_wss_reference_Pa"] = mean(c.wss_ref);

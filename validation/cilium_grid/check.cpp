@@ -25,11 +25,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "cilium/channel.hpp"
+#include "io/csv_writer.hpp"
 #include "summary.hpp"
 
 namespace {
@@ -116,15 +116,13 @@ Richardson richardson(const double h[3], const double d[3]) {
 
 void write_series(const std::string& dir, const std::vector<GridRun>& runs) {
   std::filesystem::create_directories(dir);
-  std::ofstream tip(dir + "/cilium_grid_tip.csv");
-  tip << "N,t_viscous,tip_deflection_over_L\n";
+  biofsi::io::CsvWriter tip(dir + "/cilium_grid_tip.csv", {"N", "t_viscous", "tip_deflection_over_L"});
   for (const auto& g : runs)
-    for (std::size_t k = 0; k < g.t.size(); ++k) tip << g.n << ',' << g.t[k] << ',' << g.deflection[k] << '\n';
-  std::ofstream prof(dir + "/cilium_grid_profile.csv");
-  prof << "N,s_over_L,x_over_L,z_over_L\n";
+    for (std::size_t k = 0; k < g.t.size(); ++k) tip.row({double(g.n), g.t[k], g.deflection[k]});
+  biofsi::io::CsvWriter prof(dir + "/cilium_grid_profile.csv", {"N", "s_over_L", "x_over_L", "z_over_L"});
   for (const auto& g : runs)
     for (Eigen::Index i = 0; i < g.profile.cols(); ++i)
-      prof << g.n << ',' << double(i) / g.n << ',' << g.profile(0, i) << ',' << g.profile(2, i) << '\n';
+      prof.row({double(g.n), double(i) / g.n, g.profile(0, i), g.profile(2, i)});
 }
 
 }  // namespace

@@ -9,12 +9,13 @@
 // filament or the fluid goes non-finite, a point crosses the wall, or the
 // stretch exceeds 5 %; the message of the failure is recorded.
 // usage: biofsi_filament_stress [OUT_DIR]  -> OUT_DIR/filament_stability.csv
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "cilium/channel.hpp"
+#include "io/csv_writer.hpp"
 
 namespace {
 
@@ -73,8 +74,10 @@ Outcome run(const Point& pt) {
 int main(int argc, char** argv) {
   const std::filesystem::path out = argc > 1 ? argv[1] : "results/stress";
   std::filesystem::create_directories(out);
-  std::ofstream csv(out / "filament_stability.csv");
-  csv << "K_s_N,K_b_over_table,tau,linear_density,stable,max_substeps,max_stretch,tip_deflection_over_L,reason\n";
+  biofsi::io::CsvWriter csv(out / "filament_stability.csv",
+                            {"K_s_N", "K_b_over_table", "tau", "stable", "max_substeps", "max_stretch",
+                             "tip_deflection_over_L"},
+                            {"linear_density", "reason"});
   int unstable = 0, total = 0;
   using biofsi::cilium::LinearDensity;
   for (double ks : {1e-9, 1e-8, 1e-7, 1e-6, 1e-5})
@@ -85,11 +88,11 @@ int main(int argc, char** argv) {
           ++total;
           unstable += !o.stable;
           std::string reason = o.reason;
-          for (char& c : reason)
-            if (c == ',' || c == '\n') c = ';';
-          csv << ks << ',' << kb << ',' << tau << ',' << biofsi::cilium::to_string(rho) << ',' << o.stable << ','
-              << o.substeps << ',' << o.max_stretch << ',' << o.tip_deflection << ',' << reason << '\n';
-          csv.flush();
+          std::replace(reason.begin(), reason.end(), '\n', ' ');  // CsvWriter quotes the rest
+          const double values[] = {ks, kb, tau, double(o.stable), double(o.substeps), o.max_stretch,
+                                   o.tip_deflection};
+          const std::string texts[] = {biofsi::cilium::to_string(rho), reason};
+          csv.row(values, texts);
         }
   std::printf("filament stress: %d points, %d unstable -> %s\n", total, unstable,
               (out / "filament_stability.csv").string().c_str());
