@@ -14,6 +14,7 @@ function(biofsi_area name)
   endif()
 endfunction()
 
+biofsi_area(core)
 biofsi_area(lattice)
 biofsi_area(units)
 biofsi_area(io)
@@ -28,12 +29,13 @@ biofsi_area(geometry)
 biofsi_area(dpd DEPENDS biofsi_geometry)
 biofsi_area(membrane DEPENDS biofsi_dpd)
 biofsi_area(adhesion DEPENDS biofsi_membrane)
+biofsi_area(ctc DEPENDS biofsi_core biofsi_adhesion biofsi_geometry biofsi_io)
 
 # The command line program: biofsi run|describe SCENE.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(app_sources)
   add_executable(biofsi ${app_sources})
-  target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_io biofsi_units biofsi_ibm biofsi_cilium)
+  target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_io biofsi_units biofsi_ibm biofsi_cilium biofsi_ctc)
   target_compile_definitions(biofsi PRIVATE BIOFSI_GIT_REVISION="${BIOFSI_GIT_REVISION}"
                                             BIOFSI_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 endif()

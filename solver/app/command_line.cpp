@@ -18,6 +18,7 @@ constexpr Subcommand subcommands[] = {
     {"run", Command::run, true, true},       {"describe", Command::describe, true, false},
     {"keys", Command::keys, false, false},   {"help", Command::help, false, false},
     {"cilium", Command::cilium, true, true}, {"cilium-keys", Command::cilium_keys, false, false},
+    {"ctc", Command::ctc, true, true},       {"ctc-keys", Command::ctc_keys, false, false},
     {"--help", Command::help, false, false}, {"-h", Command::help, false, false},
     {"--version", Command::version, false, false},
 };
@@ -25,7 +26,7 @@ constexpr Subcommand subcommands[] = {
 const Subcommand& find_subcommand(const std::string& name) {
   for (const auto& s : subcommands)
     if (name == s.name) return s;
-  throw UsageError("unknown command '" + name + "' (expected run, describe, keys, cilium, cilium-keys or help)");
+  throw UsageError("unknown command '" + name + "' (expected run, describe, keys, cilium, cilium-keys, ctc, ctc-keys or help)");
 }
 
 po::options_description options_for(const Subcommand& sub) {
@@ -96,6 +97,10 @@ std::string usage_text() {
        "      continue an interrupted cilium run from its last whole-cycle checkpoint (bit for bit)\n"
        "  biofsi cilium-keys\n"
        "      print every key of a cilium scene\n"
+       "  biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"
+       "      one chapter-6 case: a tumor cell's transit through the curved or straight vessel (DPD)\n"
+       "  biofsi ctc-keys\n"
+       "      print every key of a ctc scene\n"
        "  biofsi --version\n"
        "exit codes: 0 done, 1 failed, 2 bad command line or scene, 3 the run became unstable\n";
   return s.str();

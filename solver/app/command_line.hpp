@@ -6,6 +6,8 @@
 //   biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi cilium --resume RUN_DIR [--set run.key=value ...]
 //   biofsi cilium-keys
+//   biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
+//   biofsi ctc-keys
 //   biofsi help | --help | --version
 #include <filesystem>
 #include <optional>
@@ -15,7 +17,7 @@
 
 namespace biofsi::app {
 
-enum class Command { run, describe, keys, cilium, cilium_keys, help, version };
+enum class Command { run, describe, keys, cilium, cilium_keys, ctc, ctc_keys, help, version };
 
 struct CommandLine {
   Command command = Command::help;

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/cilium_scene.hpp"
+#include "app/ctc_scene.hpp"
 #include "app/describe.hpp"
 #include "app/fluid_case.hpp"
 #include "app/fluid_scene.hpp"
@@ -28,6 +29,12 @@ int cilium_keys_command() {
   return exit_code::done;
 }
 
+int ctc_keys_command() {
+  std::cout << "Keys of a ctc scene (`biofsi ctc SCENE.ini`; DPD units of Table 6.1; override with --set key=value):\n\n"
+            << ctc_scene_schema().help_text();
+  return exit_code::done;
+}
+
 int dispatch(const CommandLine& cl) {
   switch (cl.command) {
     case Command::run: return run_command(cl);
@@ -35,6 +42,8 @@ int dispatch(const CommandLine& cl) {
     case Command::keys: return keys_command();
     case Command::cilium: return cilium_command(cl);
     case Command::cilium_keys: return cilium_keys_command();
+    case Command::ctc: return ctc_command(cl);
+    case Command::ctc_keys: return ctc_keys_command();
     case Command::version:
       std::cout << "biofsi " << BIOFSI_GIT_REVISION << " (" << BIOFSI_BUILD_TYPE << ")\n";
       return exit_code::done;

@@ -16,6 +16,8 @@ int describe_command(const CommandLine& cl);  // commands.cpp
 int keys_command();                           // commands.cpp
 int cilium_command(const CommandLine& cl);    // cilium_run.cpp
 int cilium_keys_command();                    // commands.cpp
+int ctc_command(const CommandLine& cl);       // ctc_run.cpp
+int ctc_keys_command();                       // commands.cpp
 int dispatch(const CommandLine& cl);          // commands.cpp
 
 }  // namespace biofsi::app

@@ -64,6 +64,7 @@ void Simulation::compute_forces() {
 void Simulation::step() {
   if (!forces_current_) compute_forces();
   advance_positions();
+  if (bounce_hook_) apply_bounces();
   ++step_;
   evaluate_forces();
   finish_velocities();
@@ -107,6 +108,23 @@ void Simulation::reflect(std::size_t i) {
   p_.set_position(i, mirrored);
   p_.set_velocity(i, -p_.velocity(i));
   wx_[i] = -wx_[i], wy_[i] = -wy_[i], wz_[i] = -wz_[i];
+}
+
+void Simulation::apply_bounces() {
+  bounces_.clear();
+  bounce_hook_(p_, bounces_);
+  const bool track = std::isfinite(largest_move2_);
+  for (const Bounce& b : bounces_) {
+    const std::size_t i = b.index;
+    p_.set_position(i, box_.wrap(b.position));
+    p_.set_velocity(i, 2.0 * b.surface_velocity - p_.velocity(i));
+    wx_[i] = 2.0 * b.surface_velocity.x() - wx_[i];
+    wy_[i] = 2.0 * b.surface_velocity.y() - wy_[i];
+    wz_[i] = 2.0 * b.surface_velocity.z() - wz_[i];
+    if (track)
+      largest_move2_ = std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
+                                                    .squaredNorm());
+  }
 }
 
 void Simulation::finish_velocities() {

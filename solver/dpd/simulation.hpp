@@ -8,6 +8,7 @@
 // Frozen particles (walls) take part in the forces but are never moved.
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "dpd/box.hpp"
 #include "dpd/neighbour_list.hpp"
@@ -36,6 +37,17 @@ public:
   // particles.fx/fy/fz (find particles by id: the order changes). Empty: none.
   using ForceHook = std::function<void(Particles&)>;
   void set_external_forces(ForceHook hook) { hook_ = std::move(hook); forces_current_ = false; }
+  // A moving impermeable surface (a cell membrane between plasma and cytoplasm): called
+  // after every position update, before the forces, it lists the particles that crossed it
+  // with their mirrored positions and the surface velocity there; each gets bounce-back
+  // relative to the surface, v -> 2 u - v (and the same for the predicted velocity).
+  struct Bounce {
+    std::size_t index;
+    Vec3 position;
+    Vec3 surface_velocity;
+  };
+  using BounceHook = std::function<void(const Particles&, std::vector<Bounce>&)>;
+  void set_moving_boundary(BounceHook hook) { bounce_hook_ = std::move(hook); }
 
   void step();
   void run(long steps);
@@ -62,6 +74,7 @@ private:
   void pair_forces();
   void add_body_forces();
   void reflect(std::size_t i);
+  void apply_bounces();
   void check_types() const;
 
   Box box_;
@@ -76,6 +89,8 @@ private:
   Vec3 body_force_ = Vec3::Zero();
   std::function<Vec3(const Vec3&)> field_;
   ForceHook hook_;
+  BounceHook bounce_hook_;
+  std::vector<Bounce> bounces_;
   std::shared_ptr<const WallGeometry> wall_;
   long step_ = 0;
   long builds_ = 0;

@@ -31,6 +31,7 @@ CurvePiece CurvePiece::straight(const Vec3& start, const Vec3& direction, double
   p.e1_ = direction.normalized();
   p.e2_ = Vec3::Zero();
   p.length_ = length;
+  p.set_bounds();
   return p;
 }
 
@@ -49,7 +50,18 @@ CurvePiece CurvePiece::arc(const Vec3& start, const Vec3& start_tangent,
   p.e2_ = t;
   p.radius_ = radius;
   p.length_ = radius * angle;
+  p.sin_angle_ = std::sin(angle), p.cos_angle_ = std::cos(angle);
+  p.set_bounds();
   return p;
+}
+
+// Centred on the middle of the piece; for an arc of angle <= pi every point is within the
+// chord from the middle to an end.
+void CurvePiece::set_bounds() {
+  end_point_ = point(length_);
+  end_tangent_ = tangent(length_);
+  bound_centre_ = point(0.5 * length_);
+  bound_radius_ = std::max((point(0.0) - bound_centre_).norm(), (point(length_) - bound_centre_).norm());
 }
 
 Vec3 CurvePiece::point(double t) const {
@@ -64,27 +76,41 @@ Vec3 CurvePiece::tangent(double t) const {
   return -std::sin(phi) * e1_ + std::cos(phi) * e2_;
 }
 
-ClosestPoint CurvePiece::closest(const Vec3& x) const {
-  double t;
+ClosestPoint CurvePiece::closest(const Vec3& x, bool with_arclength) const {
+  ClosestPoint c;
   if (!is_arc()) {
-    t = std::clamp((x - origin_).dot(e1_), 0.0, length_);
+    const double t = std::clamp((x - origin_).dot(e1_), 0.0, length_);
+    c.s = t;
+    c.point = origin_ + t * e1_;
+    c.tangent = e1_;
   } else {
     // |x - p(phi)|^2 = |q_normal|^2 + |q_plane|^2 + R^2 - 2 R |q_plane| cos(phi - phi_q):
-    // the nearest phi is phi_q if it lies on the arc, otherwise the nearer end.
+    // the nearest phi is phi_q if it lies on the arc, otherwise the nearer end. phi_q lies
+    // in [0, angle] (angle <= pi) when sin(phi_q) >= 0 and sin(angle - phi_q) >= 0, which
+    // needs no trigonometry; on the arc's axis (a = b = 0) every point is nearest: take t = 0.
     const Vec3 q = x - origin_;
-    const double phi_q = std::atan2(q.dot(e2_), q.dot(e1_));
-    const double angle = length_ / radius_;
-    if (phi_q >= 0.0 && phi_q <= angle)
-      t = phi_q * radius_;
-    else
-      t = (x - point(0.0)).squaredNorm() <= (x - point(length_)).squaredNorm() ? 0.0 : length_;
+    const double a = q.dot(e1_), b = q.dot(e2_), r = std::hypot(a, b);
+    if (r > 0.0 && b >= 0.0 && a * sin_angle_ - b * cos_angle_ >= 0.0) {
+      const Vec3 radial = (a * e1_ + b * e2_) / r;
+      c.point = origin_ + radius_ * radial;
+      c.tangent = (-b * e1_ + a * e2_) / r;
+      if (with_arclength) c.s = radius_ * std::atan2(b, a);
+    } else {
+      const Vec3 p0 = origin_ + radius_ * e1_;
+      const bool first = (x - p0).squaredNorm() <= (x - end_point_).squaredNorm();
+      c.point = first ? p0 : end_point_;
+      c.tangent = first ? e2_ : end_tangent_;
+      c.s = first ? 0.0 : length_;
+    }
   }
-  ClosestPoint c;
-  c.s = t;
-  c.point = point(t);
-  c.tangent = tangent(t);
   c.distance = (x - c.point).norm();
   return c;
+}
+
+double CurvePiece::arclength_of(const Vec3& p) const {
+  if (!is_arc()) return std::clamp((p - origin_).dot(e1_), 0.0, length_);
+  const Vec3 q = p - origin_;
+  return std::clamp(radius_ * std::atan2(q.dot(e2_), q.dot(e1_)), 0.0, length_);
 }
 
 double CurvePiece::support(const Vec3& d) const {
@@ -131,37 +157,43 @@ Vec3 PiecewiseCurve::tangent(double s) const {
 
 double PiecewiseCurve::curvature(double s) const { return pieces_[locate(s).piece].curvature(); }
 
-ClosestPoint PiecewiseCurve::closest_in_one_copy(const Vec3& x) const {
+ClosestPoint PiecewiseCurve::closest_in_one_copy(const Vec3& x, double bound) const {
   ClosestPoint best;
-  best.distance = INFINITY;
+  best.distance = bound;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
-    ClosestPoint c = pieces_[i].closest(x);
+    const CurvePiece& p = pieces_[i];
+    const double reach = best.distance + p.bounding_radius();
+    if ((x - p.bounding_centre()).squaredNorm() > reach * reach) continue;  // cannot be nearer
+    const ClosestPoint c = p.closest(x, false);
     if (c.distance < best.distance) {
       best = c;
-      best.s += offsets_[i];
       best.piece = static_cast<int>(i);
     }
   }
   return best;
 }
 
-ClosestPoint PiecewiseCurve::closest(const Vec3& x) const {
-  if (!periodic()) return closest_in_one_copy(x);
-  // Copies k-1, k, k+1 around the copy whose slab along the period contains x suffice when
-  // each copy stays inside its slab (true for the vessels here: y never decreases along the
-  // centreline); a point of copy k+2 shifted back by one period is always nearer to x.
-  const double along = (x - pieces_.front().start()).dot(period_) / period_.squaredNorm();
-  const double k0 = std::floor(along);
+ClosestPoint PiecewiseCurve::closest(const Vec3& x, bool with_arclength) const {
   ClosestPoint best;
-  best.distance = INFINITY;
-  for (double k = k0 - 1.0; k <= k0 + 1.0; k += 1.0) {
-    ClosestPoint c = closest_in_one_copy(x - k * period_);
-    if (c.distance < best.distance) {
-      best = c;
-      best.s += k * length();
-      best.point += k * period_;
+  double shift = 0.0;  // copy index of best
+  if (!periodic()) {
+    best = closest_in_one_copy(x, INFINITY);
+  } else {
+    // Copies k-1, k, k+1 around the copy whose slab along the period contains x suffice when
+    // each copy stays inside its slab (true for the vessels here: y never decreases along the
+    // centreline); a point of copy k+2 shifted back by one period is always nearer to x.
+    // Copy k first: its result prunes most pieces of the other two.
+    const double along = (x - pieces_.front().start()).dot(period_) / period_.squaredNorm();
+    const double k0 = std::floor(along);
+    best.distance = INFINITY;
+    for (double k : {k0, k0 - 1.0, k0 + 1.0}) {
+      const ClosestPoint c = closest_in_one_copy(x - k * period_, best.distance);
+      if (c.piece >= 0 && c.distance < best.distance) best = c, best.point += k * period_, shift = k;
     }
   }
+  if (!with_arclength) return best;
+  const CurvePiece& p = pieces_[best.piece];
+  best.s = p.arclength_of(best.point - shift * period_) + offsets_[best.piece] + shift * length();
   return best;
 }
 

@@ -37,8 +37,14 @@ public:
   Vec3 tangent(double t) const;
   Vec3 start() const { return point(0.0); }
   Vec3 end() const { return point(length_); }
-  // Closest point on this piece; s is the local arclength t.
-  ClosestPoint closest(const Vec3& x) const;
+  // Closest point on this piece; s is the local arclength t (with_arclength = false leaves
+  // s at 0 and saves an atan2: the distance queries of the DPD walls need no s).
+  ClosestPoint closest(const Vec3& x, bool with_arclength = true) const;
+  // Local arclength t of a point on this piece.
+  double arclength_of(const Vec3& point_on_piece) const;
+  // A sphere containing the piece, for pruning closest-point searches.
+  const Vec3& bounding_centre() const { return bound_centre_; }
+  double bounding_radius() const { return bound_radius_; }
   // Largest value of direction . p over the piece (used for exact bounding boxes).
   double support(const Vec3& direction) const;
 
@@ -48,6 +54,10 @@ private:
   Vec3 e1_, e2_;   // straight: e1 = direction; arc: p(phi) = c + R (cos phi e1 + sin phi e2)
   double radius_ = 0.0;
   double length_ = 0.0;
+  double sin_angle_ = 0.0, cos_angle_ = 1.0;  // arcs: of the turning angle
+  Vec3 bound_centre_, end_point_, end_tangent_;  // the last two cached: closest() needs no trigonometry
+  double bound_radius_ = 0.0;
+  void set_bounds();
 };
 
 // Pieces joined end to end; `period` is the translation that maps the start of the curve
@@ -67,7 +77,8 @@ public:
   Vec3 point(double s) const;
   Vec3 tangent(double s) const;
   double curvature(double s) const;
-  ClosestPoint closest(const Vec3& x) const;
+  // with_arclength = false leaves s at 0 (one atan2 less: distance and tangent queries).
+  ClosestPoint closest(const Vec3& x, bool with_arclength = true) const;
 
   // Largest change |t(s_j^+) - t(s_j^-)| and |p(s_j^+) - p(s_j^-)| over the joints
   // (including the periodic seam): zero for a C1 curve.
@@ -81,7 +92,8 @@ private:
     Vec3 shift;
   };
   Local locate(double s) const;
-  ClosestPoint closest_in_one_copy(const Vec3& x) const;
+  // Without s (best.s = 0), pruned by the pieces' bounding spheres against `bound`.
+  ClosestPoint closest_in_one_copy(const Vec3& x, double bound) const;
 
   std::vector<CurvePiece> pieces_;
   std::vector<double> offsets_;

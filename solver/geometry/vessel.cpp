@@ -32,16 +32,16 @@ Vessel::Vessel(PiecewiseCurve centreline, double diameter, const Vec3& plane_nor
     throw std::invalid_argument("geometry: a periodic vessel must repeat along +y");
 }
 
-double Vessel::signed_distance(const Vec3& x) const { return closest(x).distance - radius_; }
+double Vessel::signed_distance(const Vec3& x) const { return closest(x, false).distance - radius_; }
 
 Vec3 Vessel::outward_normal(const Vec3& x) const {
-  const ClosestPoint c = closest(x);
+  const ClosestPoint c = closest(x, false);
   // On the centreline itself every direction is a gradient; any unit vector will do.
-  if (c.distance == 0.0) return in_plane_normal(c.s);
+  if (c.distance == 0.0) return in_plane_normal(closest(x).s);
   return (x - c.point) / c.distance;
 }
 
-Vec3 Vessel::flow_direction(const Vec3& x) const { return closest(x).tangent; }
+Vec3 Vessel::flow_direction(const Vec3& x) const { return closest(x, false).tangent; }
 
 Vec3 Vessel::in_plane_normal(double s) const {
   return plane_normal_.cross(centreline_.tangent(s)).normalized();

@@ -54,7 +54,9 @@ public:
   // Unit direction of the driving body force at x: the centreline tangent at the closest
   // centreline point (along y in the straights, azimuthal about the bend axis in the bends).
   Vec3 flow_direction(const Vec3& x) const;
-  ClosestPoint closest(const Vec3& x) const { return centreline_.closest(x); }
+  ClosestPoint closest(const Vec3& x, bool with_arclength = true) const {
+    return centreline_.closest(x, with_arclength);
+  }
 
   // Point on the wall at centreline arclength s and angle phi around the centreline.
   Vec3 wall_point(double s, double phi) const;

@@ -11,6 +11,8 @@
 #   describe  describe and keys print what they promise and write nothing
 #   cilium    `biofsi cilium`: bad cilium scenes exit 2 and leave nothing; the
 #             smoke case runs one period and writes its four tables
+#   ctc       `biofsi ctc`: bad chapter-6 scenes exit 2 and leave nothing; a small
+#             straight vessel runs, writes its tables and keeps the fluids apart
 # usage: bad_scenes.sh BIOFSI SCENES_DIR [GROUP ...]   (no group: all)
 set -uo pipefail
 
@@ -20,7 +22,7 @@ shift 2
 biofsi=$(realpath "$biofsi")
 scenes=$(realpath "$scenes")
 groups=("$@")
-[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium)
+[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc)
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -40,6 +42,29 @@ expect_bad() {
   if [[ $(wc -l <"$work/err") -ne 1 ]]; then fail "$name: the error is not one line: $(cat "$work/err")"; return; fi
   if [[ -e "$results" ]]; then fail "$name: left $results behind"; return; fi
   pass "$name"
+}
+
+group_ctc() {
+  local c="$scenes/ctc"
+  expect_bad ctc_too_big_cell "key 'cell.diameter'" ctc "$c/too_big_cell.ini"
+  expect_bad ctc_coarse_mesh "key 'cell.mesh_level' = '3' is too coarse" ctc "$c/coarse_mesh.ini"
+  expect_bad ctc_unknown_key "unknown key 'cell.bendng' (did you mean 'cell.bending'?)" ctc "$c/small.ini" --set cell.bendng=1
+  local results="$work/ctc"
+  if ! "$biofsi" ctc "$c/small.ini" --results "$results" --run-id small >"$work/out" 2>"$work/err"; then
+    fail "ctc small: exit $? ($(tail -c 300 "$work/err"))"; return
+  fi
+  local dir="$results/small/small" f
+  for f in series.csv bond_events.csv bond_histogram.csv summary.csv membrane.pvd membrane_0000.vtp run.json; do
+    [[ -s "$dir/$f" ]] || { fail "ctc small: $f missing"; return; }
+  done
+  [[ $(wc -l <"$dir/series.csv") -eq 12 ]] || { fail "ctc small: series.csv has $(wc -l <"$dir/series.csv") lines, expected 1 + 11"; return; }
+  grep -q '"status": "finished"' "$dir/run.json" || { fail "ctc small: run.json status is not finished"; return; }
+  # No plasma inside the cell, no cytoplasm outside (column 16 = leaks), and the cell moved
+  # downstream (column 9 = travelled).
+  awk -F, 'NR > 1 && $16 != 0 { bad = 1 } END { exit bad }' "$dir/series.csv" \
+    || { fail "ctc small: particles crossed the membrane"; return; }
+  awk -F, 'END { exit !($9 > 0.01) }' "$dir/series.csv" || { fail "ctc small: the cell did not move downstream"; return; }
+  pass "ctc small"
 }
 
 group_cilium() {

@@ -1,0 +1,39 @@
+// `biofsi ctc SCENE.ini`: one chapter-6 transit. Like `biofsi run`: the scene is checked
+// before the run folder exists; an unstable run keeps what it wrote and exits 3.
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "app/ctc_scene.hpp"
+#include "ctc/transit.hpp"
+#include "io/run_directory.hpp"
+
+namespace biofsi::app {
+
+int ctc_command(const CommandLine& cl) {
+  const io::Scene scene = io::Scene::load(ctc_scene_schema(), cl.scene, cl.overrides);
+  const ctc::CtcParameters p = build_ctc_case(scene);
+  std::printf("biofsi ctc: %s vessel, f = %g, K_b = %g, dt = %g, seed %lu, up to %.0f steps\n",
+              ctc::to_string(p.vessel).c_str(), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt,
+              static_cast<unsigned long>(p.run.seed), p.run.max_time / p.fluid.dt);
+  std::fflush(stdout);
+  io::RunDirectory run =
+      io::RunDirectory::create(cl.results, scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+  run.commit();
+  try {
+    const ctc::TransitSummary r = ctc::run_transit(p, run.root());
+    run.close(io::RunOutcome::finished);
+    std::printf("biofsi ctc: %s: %s at t = %.4g (%ld steps, %zu particles) in %.3g s; mean bonds %.4g, max %d, "
+                "area expansion max %.3g%%, leaks max %d\n",
+                run.root().string().c_str(), r.finished ? "transit done" : "transit NOT done by run.max_time",
+                r.transit_time, r.steps, r.particles, r.seconds, r.mean_bonds, r.max_bonds, 100 * r.max_area_expansion,
+                r.max_leaks);
+    return exit_code::done;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "biofsi: scene " << scene.file().string() << ": " << e.what() << "\n";
+    run.close(io::RunOutcome::unstable, e.what());
+    return exit_code::unstable;
+  }
+}
+
+}  // namespace biofsi::app

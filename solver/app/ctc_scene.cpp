@@ -1,0 +1,140 @@
+#include "app/ctc_scene.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace biofsi::app {
+namespace {
+
+using io::Range;
+
+io::SceneSchema make_schema() {
+  io::SceneSchema s;
+  s.text("name", "ctc", "scene name (the results folder is named after the file)")
+      .choice("vessel.kind", "curved", {"curved", "straight"},
+              "the curved vessel of Fig. 6.1 (our centreline, solver/geometry/vessel.hpp) or the straight control of "
+              "equal centreline length")
+      .real("vessel.diameter", 14.0, "um", "D (Table 6.1)", Range::positive())
+      .real("vessel.outer_bend_radius", 28.0, "um", "R1, first and third bend (Table 6.1)", Range::positive())
+      .real("vessel.middle_bend_radius", 42.0, "um", "R2, second bend (Table 6.1)", Range::positive())
+      .real("vessel.bend_angle", 90.0, "deg", "turning of the first and third bend (our choice)", Range::between(1, 90))
+      .real("vessel.straight_length", 30.0, "um", "L_s, straight before and after the bends (our choice)",
+            Range::at_least(0))
+      .real("flow.force_density", 30.0, "", "f, body force per unit volume along the centreline (Table 6.1)",
+            Range::at_least(0))
+      .real("fluid.number_density", 3.0, "", "DPD number density n", Range::positive())
+      .real("fluid.repulsion", 25.0, "", "a_ij of eq. 78 (all fluid pairs)", Range::at_least(0))
+      .real("fluid.friction", 4.5, "", "gamma of eq. 79 (all fluid pairs); eta = 1.43 with n = 3 (ERRATA)",
+            Range::positive())
+      .real("fluid.kBT", 1.0, "", "k_B T (Table 6.1)", Range::positive())
+      .real("fluid.dt", 2.5e-4, "", "time step (Table 6.1)", Range::between(1e-6, 0.01))
+      .real("cell.diameter", 9.0, "um", "d_c (Table 6.1)", Range::positive())
+      .real("cell.release_height", 7.0, "um", "H0 above O, the lower wall at the inlet (Table 6.1)", Range::positive())
+      .real("cell.release_y", 0.0, "um", "release position along y (0: the middle of the joined straights)")
+      .integer("cell.mesh_level", 4, "", "icosphere subdivision (level 4: 2562 vertices; n_r needs >= 4 at d_c = 9)",
+               Range::between(1, 6))
+      .real("cell.bending", 841.12, "", "K_b of eq. 86 (Table 6.1)", Range::at_least(0))
+      .real("cell.shear_modulus", 1472.0, "", "mu0 of the WLC-POW network (Fedosov 2010; not in the thesis)",
+            Range::positive())
+      .real("cell.global_area", 7.83e5, "", "K_area^tot of eq. 87 (Table 6.1)", Range::at_least(0))
+      .real("cell.local_area", 1.21e3, "", "K_area of eq. 87 (Table 6.1)", Range::at_least(0))
+      .real("cell.volume", 7.83e5, "", "K_volume of eq. 88 (Table 6.1)", Range::at_least(0))
+      .real("cell.membrane_repulsion", 25.0, "", "a between membrane vertices and fluid or wall", Range::at_least(0))
+      .real("cell.membrane_friction", 4.5, "", "gamma between membrane vertices and fluid or wall", Range::at_least(0))
+      .flag("adhesion.enabled", true, "receptor-ligand bonds (section 2.8)")
+      .real("adhesion.k_on0", 1960.0, "", "unstressed on rate (Table 6.1)", Range::at_least(0))
+      .real("adhesion.k_off0", 3.92, "", "unstressed off rate (Table 6.1)", Range::at_least(0))
+      .real("adhesion.sigma_on", 116.82, "", "effective on strength (Table 6.1)", Range::at_least(0))
+      .real("adhesion.sigma_off", 11.68, "", "effective off strength (Table 6.1)", Range::at_least(0))
+      .real("adhesion.d_on", 0.1, "um", "association distance (Table 6.1)", Range::positive())
+      .real("adhesion.d_off", 0.1, "um", "dissociation distance (Table 6.1)", Range::positive())
+      .real("adhesion.spring_constant", 4.67e5, "", "K_s of eq. 93 (Table 6.1)", Range::at_least(0))
+      .real("adhesion.rest_length", 0.025, "um", "l_b^0 (Table 6.1)", Range::at_least(0))
+      .real("adhesion.receptor_density", 4.63, "1/um^2", "n_r (Table 6.1)", Range::positive())
+      .real("adhesion.ligand_density", 1.73, "1/um^2", "n_l (Table 6.1)", Range::positive())
+      .real("run.max_time", 20.0, "", "stop here if the transit is not finished", Range::positive())
+      .real("run.transit_fraction", 1.0, "", "transit length / one period of the vessel", Range::positive())
+      .real("run.sample_interval", 0.01, "", "series.csv row interval", Range::positive())
+      .real("run.snapshot_interval", 0.5, "", "membrane VTK interval (0: none)", Range::at_least(0))
+      .integer("run.seed", 1, "", "seed of the DPD noise, the receptor/ligand placement and the bonds",
+               Range::at_least(0))
+      .integer("run.equilibration_steps", 500, "", "steps of the periodic fluid snapshot that fills the vessel",
+               Range::at_least(0));
+  return s;
+}
+
+}  // namespace
+
+const io::SceneSchema& ctc_scene_schema() {
+  static const io::SceneSchema schema = make_schema();
+  return schema;
+}
+
+ctc::CtcParameters build_ctc_case(const io::Scene& s) {
+  ctc::CtcParameters p;
+  p.vessel = ctc::vessel_kind_from_string(s.choice("vessel.kind"));
+  p.layout.diameter = s.real("vessel.diameter");
+  p.layout.outer_bend_radius = s.real("vessel.outer_bend_radius");
+  p.layout.middle_bend_radius = s.real("vessel.middle_bend_radius");
+  p.layout.bend_angle = s.real("vessel.bend_angle") * M_PI / 180.0;
+  p.layout.straight_length = s.real("vessel.straight_length");
+  p.fluid.force_density = s.real("flow.force_density");
+  p.fluid.number_density = s.real("fluid.number_density");
+  p.fluid.repulsion = s.real("fluid.repulsion");
+  p.fluid.friction = s.real("fluid.friction");
+  p.fluid.kBT = s.real("fluid.kBT");
+  p.fluid.dt = s.real("fluid.dt");
+  p.cell.diameter = s.real("cell.diameter");
+  p.cell.release_height = s.real("cell.release_height");
+  p.cell.release_y = s.real("cell.release_y");
+  p.cell.mesh_level = static_cast<int>(s.integer("cell.mesh_level"));
+  p.cell.membrane.bending_stiffness = s.real("cell.bending");
+  p.cell.membrane.wlc.shear_modulus = s.real("cell.shear_modulus");
+  p.cell.membrane.wlc.kBT = p.fluid.kBT;
+  p.cell.membrane.global_area_modulus = s.real("cell.global_area");
+  p.cell.membrane.local_area_modulus = s.real("cell.local_area");
+  p.cell.membrane.volume_modulus = s.real("cell.volume");
+  p.cell.membrane_repulsion = s.real("cell.membrane_repulsion");
+  p.cell.membrane_friction = s.real("cell.membrane_friction");
+  p.adhesion = s.flag("adhesion.enabled");
+  auto& b = p.bonds;
+  b.k_on0 = s.real("adhesion.k_on0");
+  b.k_off0 = s.real("adhesion.k_off0");
+  b.sigma_on = s.real("adhesion.sigma_on");
+  b.sigma_off = s.real("adhesion.sigma_off");
+  b.d_on = s.real("adhesion.d_on");
+  b.d_off = s.real("adhesion.d_off");
+  b.spring_constant = s.real("adhesion.spring_constant");
+  b.rest_length = s.real("adhesion.rest_length");
+  b.receptor_density = s.real("adhesion.receptor_density");
+  b.ligand_density = s.real("adhesion.ligand_density");
+  b.kBT = p.fluid.kBT;
+  b.dt = p.fluid.dt;
+  p.run.max_time = s.real("run.max_time");
+  p.run.transit_fraction = s.real("run.transit_fraction");
+  p.run.sample_interval = s.real("run.sample_interval");
+  p.run.snapshot_interval = s.real("run.snapshot_interval");
+  p.run.seed = static_cast<std::uint64_t>(s.integer("run.seed"));
+  p.run.equilibration_steps = s.integer("run.equilibration_steps");
+  const double margin = 0.5 * p.cell.diameter + 0.5;
+  if (p.cell.diameter >= p.layout.diameter - 2.0)
+    s.fail("cell.diameter", "must be below vessel.diameter - 2 (= " + std::to_string(p.layout.diameter - 2.0) + ")");
+  if (p.cell.release_height < margin || p.cell.release_height > p.layout.diameter - margin)
+    s.fail("cell.release_height", "must keep the cell inside the vessel: [" + std::to_string(margin) + ", " +
+                                      std::to_string(p.layout.diameter - margin) + "]");
+  if (p.run.sample_interval < p.fluid.dt) s.fail("run.sample_interval", "must be at least fluid.dt");
+  if (p.adhesion) {
+    const double per_vertex = ctc::receptors_per_vertex(p.cell, p.bonds.receptor_density);
+    if (per_vertex > 1.0)
+      s.fail("cell.mesh_level", "is too coarse for adhesion.receptor_density: a vertex would carry " +
+                                    std::to_string(per_vertex) + " receptors (at most 1; raise the level)");
+  }
+  try {
+    p.validate();
+  } catch (const std::invalid_argument& e) {
+    s.fail("name", e.what());
+  }
+  return p;
+}
+
+}  // namespace biofsi::app

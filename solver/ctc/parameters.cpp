@@ -1,0 +1,55 @@
+#include "ctc/parameters.hpp"
+
+#include "adhesion/sites.hpp"
+#include "core/checks.hpp"
+#include "membrane/icosphere.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace biofsi::ctc {
+
+namespace {
+void require(bool ok, std::string_view name, double value, std::string_view range) {
+  require_in_range(ok, "ctc", name, value, range);
+}
+}  // namespace
+
+VesselKind vessel_kind_from_string(const std::string& s) {
+  if (s == "curved") return VesselKind::curved;
+  if (s == "straight") return VesselKind::straight;
+  throw std::invalid_argument("ctc: vessel kind '" + s + "': allowed curved, straight");
+}
+
+std::string to_string(VesselKind k) { return k == VesselKind::curved ? "curved" : "straight"; }
+
+double receptors_per_vertex(const CellParameters& cell, double receptor_density) {
+  const membrane::TriangleMesh mesh = membrane::icosphere(cell.mesh_level, 0.5 * cell.diameter);
+  Eigen::Matrix3Xi triangles(3, static_cast<Eigen::Index>(mesh.triangles().size()));
+  for (std::size_t k = 0; k < mesh.triangles().size(); ++k)
+    for (int c = 0; c < 3; ++c) triangles(c, static_cast<Eigen::Index>(k)) = mesh.triangles()[k][c];
+  return receptor_density * adhesion::vertex_areas(mesh.vertices(), triangles).maxCoeff();
+}
+
+void CtcParameters::validate() const {
+  layout.validate();
+  cell.membrane.validate();
+  require(fluid.number_density > 0, "fluid.number_density", fluid.number_density, "(0, inf)");
+  require(fluid.dt > 0, "fluid.dt", fluid.dt, "(0, inf)");
+  require(fluid.kBT > 0, "fluid.kBT", fluid.kBT, "(0, inf)");
+  require(cell.diameter > 0 && cell.diameter < layout.diameter - 2.0, "cell.diameter", cell.diameter,
+          "(0, vessel diameter - 2)");
+  const double margin = 0.5 * cell.diameter + 0.5;
+  require(cell.release_height >= margin && cell.release_height <= layout.diameter - margin,
+          "cell.release_height", cell.release_height, "the cell inside the vessel with 0.5 to spare");
+  require(cell.mesh_level >= 1 && cell.mesh_level <= 6, "cell.mesh_level", cell.mesh_level, "[1, 6]");
+  if (adhesion)
+    require(receptors_per_vertex(cell, bonds.receptor_density) <= 1.0, "cell.mesh_level", cell.mesh_level,
+            "levels whose vertices carry at most one receptor (n_r * vertex area <= 1)");
+  require(run.max_time > 0, "run.max_time", run.max_time, "(0, inf)");
+  require(run.transit_fraction > 0, "run.transit_fraction", run.transit_fraction, "(0, inf)");
+  require(run.sample_interval >= fluid.dt, "run.sample_interval", run.sample_interval, "[fluid.dt, inf)");
+  require(run.snapshot_interval >= 0, "run.snapshot_interval", run.snapshot_interval, "[0, inf)");
+}
+
+}  // namespace biofsi::ctc

@@ -1,0 +1,79 @@
+#pragma once
+// One chapter-6 case: a spherical CTC released in the curved (or straight control) vessel,
+// driven from rest by a body force density along the centreline, with receptor-ligand
+// adhesion (thesis section 6.1, Table 6.1; all values in DPD units, C_l = 1 um, C_e = kBT).
+//
+// Choices where the thesis is silent (each a scene key, written into the run's scene.ini):
+//  * the fluid starts at rest together with the cell: the thesis's CTC "accelerates" at the
+//    start in both vessels (6.2), which is the flow spinning up from rest; the viscous
+//    spin-up time R^2/(5.78 nu) ~ 18 is longer than a transit, as in the thesis;
+//  * release at y = 0, the middle of the 2 L_s = 60 long straight joining the periods, on
+//    the axis (H0 = 7 = D/2 above O); the transit ends when the centre has moved one
+//    period (200 along y in the curved vessel, L_c = 279.9 in the straight one: the same
+//    centreline length), "to reach the vessel outlet";
+//  * the membrane vertices are DPD particles of their own type: with the fluid and the wall
+//    they interact like fluid (a = 25, gamma = 4.5: no-slip coupling), with each other only
+//    through the membrane energy (a = gamma = 0), and plasma/cytoplasm bounce back from the
+//    membrane (MembraneSurface);
+//  * the membrane's shear modulus mu0 = 1472 (6.3 uN/m, Fedosov 2010): Table 6.1 has none;
+//  * receptors on mesh vertices (mesh level 4: 2562 vertices, n_r A_vertex = 0.46 <= 1),
+//    ligands uniformly over one period of the wall.
+#include <cstdint>
+#include <string>
+
+#include "adhesion/parameters.hpp"
+#include "geometry/vessel.hpp"
+#include "membrane/parameters.hpp"
+
+namespace biofsi::ctc {
+
+enum class VesselKind { curved, straight };
+
+struct FluidParameters {
+  double number_density = 3.0;  // n (ERRATA: pins eta = 1.43 with gamma = 4.5, s = 1/2)
+  double repulsion = 25.0;      // a_ij (eq. 78)
+  double friction = 4.5;        // gamma (eq. 79)
+  double kBT = 1.0;
+  double dt = 2.5e-4;           // Table 6.1
+  double force_density = 30.0;  // f (Table 6.1), per unit volume: f / n per particle
+};
+
+struct CellParameters {
+  double diameter = 9.0;         // d_c (Table 6.1)
+  double release_height = 7.0;   // H0 (Table 6.1), above the lower wall at O
+  double release_y = 0.0;
+  int mesh_level = 4;            // icosphere subdivision
+  double membrane_repulsion = 25.0;  // a between membrane vertices and fluid / wall
+  double membrane_friction = 4.5;    // gamma between membrane vertices and fluid / wall
+  membrane::MembraneParameters membrane;
+};
+
+struct RunControl {
+  double max_time = 20.0;         // stop here if the cell has not finished its transit
+  double transit_fraction = 1.0;  // transit length as a fraction of one period
+  double sample_interval = 0.01;  // series.csv row every this much time
+  double snapshot_interval = 0.5; // membrane VTK every this much time (0: none)
+  std::uint64_t seed = 1;         // DPD random numbers, receptor and ligand placement, bonds
+  long equilibration_steps = 500; // of the periodic snapshot that fills the vessel
+};
+
+struct CtcParameters {
+  VesselKind vessel = VesselKind::curved;
+  geometry::VesselLayout layout;
+  FluidParameters fluid;
+  CellParameters cell;
+  bool adhesion = true;
+  adhesion::AdhesionParameters bonds;  // bonds.dt and bonds.seed follow fluid.dt and run.seed
+  RunControl run;
+  // Throws std::invalid_argument naming the field, its value and the allowed range.
+  void validate() const;
+};
+
+// The most receptors one vertex of the reference mesh would carry, n_r * max vertex area:
+// receptor placement (adhesion::receptor_sites) needs it <= 1, i.e. a fine enough mesh.
+double receptors_per_vertex(const CellParameters& cell, double receptor_density);
+
+VesselKind vessel_kind_from_string(const std::string& s);  // throws std::invalid_argument
+std::string to_string(VesselKind k);
+
+}  // namespace biofsi::ctc

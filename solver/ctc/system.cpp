@@ -1,0 +1,251 @@
+#include "ctc/system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "adhesion/sites.hpp"
+#include "dpd/initial_state.hpp"
+#include "membrane/dpd_coupling.hpp"
+#include "membrane/geometry.hpp"
+#include "membrane/icosphere.hpp"
+
+namespace biofsi::ctc {
+
+namespace {
+
+constexpr double wall_layer = 1.0;  // frozen wall particles in 0 <= phi < r_c
+constexpr double box_margin = 0.5;  // beyond the wall layer, so no particle sits on a box face
+
+// Independent streams from the one run seed (receptor and ligand placement, bonds, fluid).
+std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+dpd::Parameters fluid_parameters(const CtcParameters& p) {
+  dpd::Parameters f;
+  f.kBT = p.fluid.kBT;
+  f.dt = p.fluid.dt;
+  f.seed = derived_seed(p.run.seed, 0);
+  f.pairs = dpd::InteractionTable(type_count, p.fluid.repulsion, p.fluid.friction);
+  for (int t : {plasma, wall, cytoplasm})
+    f.pairs.set(vertex, t, p.cell.membrane_repulsion, p.cell.membrane_friction);
+  f.pairs.set(vertex, vertex, 0.0, 0.0);  // the membrane holds together by its own energy
+  return f;
+}
+
+// The vessel shifted so that its tube, wall layer and a margin lie in the box's [0, L).
+geometry::VesselLayout shifted_layout(const CtcParameters& p, Vec3& origin) {
+  geometry::VesselLayout layout = p.layout;
+  const double pad = wall_layer + box_margin;
+  origin = Vec3(0.5 * layout.diameter + pad, 0.0, pad);  // O: the lower wall at the inlet start
+  layout.inlet_start = origin + Vec3(0.0, 0.0, 0.5 * layout.diameter);
+  return layout;
+}
+
+Eigen::Matrix3Xi triangle_matrix(const membrane::TriangleMesh& mesh) {
+  Eigen::Matrix3Xi t(3, static_cast<Eigen::Index>(mesh.triangles().size()));
+  for (std::size_t k = 0; k < mesh.triangles().size(); ++k)
+    for (int c = 0; c < 3; ++c) t(c, static_cast<Eigen::Index>(k)) = mesh.triangles()[k][c];
+  return t;
+}
+
+// Ligands at density n_l over one period of the wall, in box coordinates wrapped along y.
+Eigen::Matrix3Xd wall_ligands(const geometry::Vessel& vessel, const dpd::Box& box, double density,
+                              std::uint64_t seed) {
+  adhesion::SurfacePatch patch{[&vessel](double s, double phi) { return vessel.wall_point(s, phi); }, 0.0,
+                               vessel.centreline_length(), 0.0, 2.0 * M_PI};
+  Eigen::Matrix3Xd ligands = adhesion::ligands_on_patch(patch, density, seed);
+  for (Eigen::Index k = 0; k < ligands.cols(); ++k) ligands.col(k) = box.wrap(ligands.col(k));
+  return ligands;
+}
+
+}  // namespace
+
+CtcSystem::CtcSystem(const CtcParameters& parameters)
+    : p_(parameters),
+      surface_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter), 1.0) {
+  p_.validate();
+  const geometry::VesselLayout layout = shifted_layout(p_, origin_);
+  wall_ = std::make_shared<dpd::VesselWall>(p_.vessel == VesselKind::curved ? geometry::curved_vessel(layout)
+                                                                            : geometry::straight_vessel(layout));
+  const Eigen::AlignedBox3d bounds = vessel().bounding_box();
+  const double pad = wall_layer + box_margin;
+  const Vec3 extent(bounds.max().x() + pad, period(), bounds.max().z() + pad);
+  const dpd::Box box(extent, {false, true, false});
+
+  // Fluid: an equilibrated periodic snapshot tiled over the box (its y side divides the period).
+  const dpd::Parameters fluid = fluid_parameters(p_);
+  dpd::Parameters snapshot_fluid = fluid;
+  snapshot_fluid.pairs = dpd::InteractionTable(1, p_.fluid.repulsion, p_.fluid.friction);
+  snapshot_fluid.dt = 0.01;  // equilibration only: the fluid's own step needs no driven-flow limit
+  const double tile_y = period() / std::max(1.0, std::round(period() / 8.0));
+  const Vec3 tile(8.0, tile_y, 8.0);
+  const dpd::Particles snapshot =
+      dpd::equilibrated_fluid(tile, p_.fluid.number_density, snapshot_fluid, p_.run.equilibration_steps);
+  dpd::Particles particles = dpd::fill_with_walls(snapshot, tile, box, *wall_, wall_layer, plasma, wall);
+  for (std::size_t i = 0; i < particles.size(); ++i) particles.vx[i] = particles.vy[i] = particles.vz[i] = 0.0;
+
+  // The cell: a sphere of the membrane's reference shape; fluid inside becomes cytoplasm.
+  release_centre_ = Vec3(0.0, p_.cell.release_y, p_.cell.release_height);
+  const Vec3 centre = box.wrap(release_centre_ + origin_);
+  const membrane::TriangleMesh mesh = membrane::icosphere(p_.cell.mesh_level, 0.5 * p_.cell.diameter, centre);
+  surface_ = MembraneSurface(mesh, 1.0);
+  // Inside the triangulated membrane (not the sphere it approximates), as the bounce-back sees it.
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.type[i] == plasma && surface_.inside(centre + box.minimum_image(particles.position(i) - centre)))
+      particles.type[i] = cytoplasm;
+  vertex_ids_ = membrane::add_vertex_particles(particles, mesh.vertices(), vertex);
+  membrane_ = std::make_unique<membrane::Membrane>(mesh, p_.cell.membrane);
+  anchor_ = mesh.vertices().col(0);
+
+  if (p_.adhesion) {
+    adhesion::AdhesionParameters bonds = p_.bonds;
+    bonds.dt = p_.fluid.dt;
+    bonds.seed = derived_seed(p_.run.seed, 1);
+    receptors_ = adhesion::receptor_sites(mesh.vertices(), triangle_matrix(mesh), bonds.receptor_density,
+                                          derived_seed(p_.run.seed, 2));
+    const Eigen::Matrix3Xd ligands = wall_ligands(vessel(), box, bonds.ligand_density, derived_seed(p_.run.seed, 3));
+    bonds_ = std::make_unique<adhesion::AdhesionModel>(bonds, static_cast<int>(receptors_.size()), ligands,
+                                                       Vec3(0.0, period(), 0.0));
+  }
+
+  sim_ = std::make_unique<dpd::Simulation>(box, fluid, std::move(particles));
+  sim_->set_reflecting_boundary(wall_);
+  const double per_particle = p_.fluid.force_density / p_.fluid.number_density;
+  std::shared_ptr<const dpd::VesselWall> wall = wall_;
+  sim_->set_body_force_field([wall, per_particle](const Vec3& x) {
+    return Vec3(per_particle * wall->vessel().flow_direction(x));
+  });
+  sim_->set_external_forces([this](dpd::Particles& p) { add_cell_forces(p); });
+  sim_->set_moving_boundary(
+      [this](const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) { bounce_off_membrane(p, out); });
+}
+
+Eigen::Matrix3Xd CtcSystem::unwrapped_vertices(const dpd::Particles& p,
+                                               const std::vector<std::uint32_t>& index) const {
+  const dpd::Box& box = sim_->box();
+  const Vec3 first = p.position(index[vertex_ids_[0]]);
+  const Vec3 anchor = anchor_ + box.minimum_image(first - anchor_);
+  Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(vertex_ids_.size()));
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k)
+    x.col(static_cast<Eigen::Index>(k)) = anchor + box.minimum_image(p.position(index[vertex_ids_[k]]) - first);
+  return x;
+}
+
+void CtcSystem::add_cell_forces(dpd::Particles& p) {
+  const std::vector<std::uint32_t> index = p.index_by_id();
+  const Eigen::Matrix3Xd x = unwrapped_vertices(p, index);
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+  membrane_->add_forces(x, f);
+  if (bonds_) {
+    const Eigen::Matrix3Xd r = adhesion::select_columns(x, receptors_);
+    Eigen::Matrix3Xd fr = Eigen::Matrix3Xd::Zero(3, r.cols());
+    bonds_->add_forces(r, fr);
+    for (std::size_t k = 0; k < receptors_.size(); ++k) f.col(receptors_[k]) += fr.col(static_cast<Eigen::Index>(k));
+  }
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) {
+    const std::uint32_t i = index[vertex_ids_[k]];
+    p.fx[i] += f(0, static_cast<Eigen::Index>(k));
+    p.fy[i] += f(1, static_cast<Eigen::Index>(k));
+    p.fz[i] += f(2, static_cast<Eigen::Index>(k));
+  }
+}
+
+// Plasma that entered the cell or cytoplasm that left it is mirrored through the membrane's
+// tangent plane and bounced back relative to the membrane velocity there.
+void CtcSystem::bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) {
+  const std::vector<std::uint32_t> index = p.index_by_id();
+  Eigen::Matrix3Xd v(3, static_cast<Eigen::Index>(vertex_ids_.size()));
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) v.col(static_cast<Eigen::Index>(k)) = p.velocity(index[vertex_ids_[k]]);
+  surface_.update(unwrapped_vertices(p, index), v);
+  const dpd::Box& box = sim_->box();
+  const Vec3 c = surface_.centroid();
+  const long n = static_cast<long>(p.size());
+#pragma omp parallel
+  {
+    std::vector<dpd::Simulation::Bounce> mine;
+#pragma omp for schedule(static) nowait
+    for (long i = 0; i < n; ++i) {
+      const int type = p.type[i];
+      if (type != plasma && type != cytoplasm) continue;
+      const Vec3 r = c + box.minimum_image(p.position(i) - c);
+      SurfacePoint s;
+      if (!surface_.near_surface(r) || !surface_.nearest(r, s)) continue;
+      if ((type == plasma) == (s.distance >= 0)) continue;
+      mine.push_back({static_cast<std::size_t>(i), r - 2.0 * s.distance * s.normal, s.velocity});
+    }
+#pragma omp critical
+    out.insert(out.end(), mine.begin(), mine.end());
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+}
+
+void CtcSystem::step() {
+  sim_->step();
+  const std::vector<std::uint32_t> index = sim_->particles().index_by_id();
+  const Eigen::Matrix3Xd x = unwrapped_vertices(sim_->particles(), index);
+  anchor_ = x.col(0);
+  if (bonds_) events_ = bonds_->step(adhesion::select_columns(x, receptors_), sim_->step_count());
+}
+
+Eigen::Matrix3Xd CtcSystem::vertex_positions() const {
+  Eigen::Matrix3Xd x = unwrapped_vertices(sim_->particles(), sim_->particles().index_by_id());
+  return x.colwise() - origin_;
+}
+
+Eigen::Matrix3Xd CtcSystem::vertex_velocities() const {
+  const auto& p = sim_->particles();
+  const std::vector<std::uint32_t> index = p.index_by_id();
+  Eigen::Matrix3Xd v(3, static_cast<Eigen::Index>(vertex_ids_.size()));
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) v.col(static_cast<Eigen::Index>(k)) = p.velocity(index[vertex_ids_[k]]);
+  return v;
+}
+
+CellState CtcSystem::cell_state() const {
+  const Eigen::Matrix3Xd x = vertex_positions();
+  CellState s;
+  s.centre = x.rowwise().mean();
+  s.velocity = vertex_velocities().rowwise().mean();
+  s.area = membrane::surface_area(x, membrane_->mesh());
+  s.volume = membrane::enclosed_volume(x, membrane_->mesh());
+  s.travelled = s.centre.y() - release_centre_.y();
+  return s;
+}
+
+int CtcSystem::leaks() const {
+  const auto& p = sim_->particles();
+  const std::vector<std::uint32_t> index = p.index_by_id();
+  MembraneSurface surface = surface_;
+  surface.update(unwrapped_vertices(p, index), vertex_velocities());
+  const dpd::Box& box = sim_->box();
+  const Vec3 c = surface.centroid();
+  int leaks = 0;
+  const long n = static_cast<long>(p.size());
+#pragma omp parallel for reduction(+ : leaks) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    if (p.type[i] != plasma && p.type[i] != cytoplasm) continue;
+    const bool inside = surface.inside(c + box.minimum_image(p.position(i) - c));
+    leaks += inside != (p.type[i] == cytoplasm);
+  }
+  return leaks;
+}
+
+double CtcSystem::axis_offset(const Vec3& point) const {
+  return vessel().closest(sim_->box().wrap(point + origin_)).distance;
+}
+
+Vec3 CtcSystem::ligand_position(int ligand) const { return to_thesis(bonds_->ligands().col(ligand)); }
+
+double CtcSystem::ligand_arclength(int ligand) const {
+  const double s = vessel().closest(bonds_->ligands().col(ligand)).s;
+  const double L = vessel().centreline_length();
+  return s - L * std::floor(s / L);
+}
+
+}  // namespace biofsi::ctc

@@ -1,0 +1,88 @@
+#pragma once
+// The chapter-6 system: the DPD fluid in the vessel (frozen wall layer + bounce-back, body
+// force f/n per particle along the centreline), the CTC membrane on its own DPD particles
+// with plasma and cytoplasm kept apart (MembraneSurface bounce-back), and the receptor-ligand
+// bonds (adhesion::AdhesionModel), advanced together: one DPD step (membrane and bond
+// forces through the force hook) then one Monte Carlo step of the bonds.
+//
+// Coordinates: the DPD box is [0, L) with the vessel shifted into it; every reported position
+// is in the thesis's frame, with O (the lower wall at the start of the inlet) at the origin.
+#include <memory>
+#include <vector>
+
+#include "adhesion/model.hpp"
+#include "ctc/membrane_surface.hpp"
+#include "ctc/parameters.hpp"
+#include "dpd/simulation.hpp"
+#include "dpd/vessel_wall.hpp"
+#include "membrane/membrane.hpp"
+
+namespace biofsi::ctc {
+
+enum ParticleType : int { plasma = 0, wall = 1, cytoplasm = 2, vertex = 3, type_count = 4 };
+
+struct CellState {
+  Vec3 centre;         // centroid of the membrane vertices, thesis frame, unwrapped along y
+  Vec3 velocity;       // mean vertex velocity
+  double area = 0;     // membrane area
+  double volume = 0;   // enclosed volume
+  double travelled = 0;  // centre displacement along y since the release
+};
+
+class CtcSystem {
+public:
+  explicit CtcSystem(const CtcParameters& parameters);
+
+  void step();
+  long step_count() const { return sim_->step_count(); }
+  double time() const { return sim_->time(); }
+
+  CellState cell_state() const;
+  // Plasma particles inside the membrane plus cytoplasm particles outside it (should be 0).
+  int leaks() const;
+  // Membrane vertices in the thesis frame (unwrapped) and their velocities.
+  Eigen::Matrix3Xd vertex_positions() const;
+  Eigen::Matrix3Xd vertex_velocities() const;
+  const membrane::Membrane& membrane() const { return *membrane_; }
+  const std::vector<int>& receptor_vertices() const { return receptors_; }
+
+  bool adhesion() const { return bonds_ != nullptr; }
+  const adhesion::AdhesionModel& bonds() const { return *bonds_; }  // requires adhesion()
+  const adhesion::StepEvents& last_events() const { return events_; }
+  // A ligand's position in the thesis frame and the centreline arclength nearest to it.
+  Vec3 ligand_position(int ligand) const;
+  double ligand_arclength(int ligand) const;
+  // Distance of a point (thesis frame) from the vessel's centreline.
+  double axis_offset(const Vec3& point) const;
+
+  const geometry::Vessel& vessel() const { return wall_->vessel(); }
+  const CtcParameters& parameters() const { return p_; }
+  const dpd::Simulation& fluid() const { return *sim_; }
+  std::size_t particle_count() const { return sim_->particles().size(); }
+  double period() const { return vessel().period_length(); }
+  // One period as the transit length (times run.transit_fraction).
+  double transit_length() const { return p_.run.transit_fraction * period(); }
+
+private:
+  Eigen::Matrix3Xd unwrapped_vertices(const dpd::Particles& p, const std::vector<std::uint32_t>& index) const;
+  void add_cell_forces(dpd::Particles& p);
+  void bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out);
+  Vec3 to_thesis(const Vec3& box_position) const { return box_position - origin_; }
+
+  CtcParameters p_;
+  Vec3 origin_;  // O in box coordinates
+  std::shared_ptr<const dpd::VesselWall> wall_;
+  std::unique_ptr<dpd::Simulation> sim_;
+  std::unique_ptr<membrane::Membrane> membrane_;
+  std::vector<std::uint32_t> vertex_ids_;
+  std::vector<int> receptors_;
+  MembraneSurface surface_;
+  std::unique_ptr<adhesion::AdhesionModel> bonds_;
+  adhesion::StepEvents events_;
+  Vec3 release_centre_;  // thesis frame
+  // Vertex 0 followed continuously (box coordinates, not wrapped): every vertex is unwrapped
+  // as its minimum image from it, so the cell never splits across the periodic seam.
+  Vec3 anchor_;
+};
+
+}  // namespace biofsi::ctc

@@ -1,0 +1,43 @@
+#pragma once
+// One chapter-6 case run to the end of the CTC's transit (one period, run.transit_fraction),
+// writing into `directory`:
+//   series.csv       every run.sample_interval: time, centre (thesis frame), velocity and its
+//                    magnitude, travelled distance, height, bond count, area, volume and
+//                    their ratios to the reference, plasma/cytoplasm leaks (Fig. 6.3-6.7)
+//   bond_events.csv  every bond formed or broken: time, receptor, ligand, ligand position
+//                    and centreline arclength (the formation sites, hotspots, Fig. 6.6/6.7)
+//   bond_histogram.csv  fraction of the steps spent with each bond number (Fig. 6.4b/6.6d)
+//   summary.csv      the numbers chapter 6 quotes for this case (one row, see TransitSummary)
+//   membrane.pvd + membrane_NNNN.vtp   membrane snapshots for ParaView (Fig. 6.2)
+// A progress line with the ETA goes to stderr when it is a terminal. A run that goes
+// unstable (a spring beyond its maximum length, a non-finite position) throws
+// std::runtime_error naming the time, the cause and the parameters involved; what was
+// written up to then stays.
+#include <filesystem>
+
+#include "ctc/parameters.hpp"
+
+namespace biofsi::ctc {
+
+struct TransitSummary {
+  bool finished = false;        // the transit length was reached before run.max_time
+  double transit_time = 0;      // time of the transit (or run.max_time)
+  double mean_speed = 0;        // transit length / transit time
+  double mean_bonds = 0;        // time average of the bond number
+  int max_bonds = 0;
+  long bonds_formed = 0;        // formation events
+  int formation_sites = 0;      // separate stretches of the centreline where bonds formed
+  double hotspot_arclength = NAN;  // centreline arclength of the 2-um bin with most formations
+  double max_area_expansion = 0;   // max (A - A0)/A0
+  double min_volume_ratio = 1;     // min V/V0
+  int max_leaks = 0;
+  double max_height = 0;           // max centre height z above O
+  double max_axis_offset = 0;      // max distance of the centre from the centreline
+  double seconds = 0;              // wall time
+  long steps = 0;
+  std::size_t particles = 0;
+};
+
+TransitSummary run_transit(const CtcParameters& parameters, const std::filesystem::path& directory);
+
+}  // namespace biofsi::ctc

@@ -1,0 +1,21 @@
+#pragma once
+// The chapter-6 microvessel (geometry::Vessel) as the DPD wall geometry: it forwards the
+// signed distance and normal, so the frozen wall layer, the bounce-back and the body force
+// along the centreline (flow_direction) all use the one exact geometry.
+#include "dpd/walls.hpp"
+#include "geometry/vessel.hpp"
+
+namespace biofsi::dpd {
+
+class VesselWall final : public WallGeometry {
+public:
+  explicit VesselWall(geometry::Vessel vessel) : vessel_(std::move(vessel)) {}
+  double signed_distance(const Vec3& x) const override { return vessel_.signed_distance(x); }
+  Vec3 outward_normal(const Vec3& x) const override { return vessel_.outward_normal(x); }
+  const geometry::Vessel& vessel() const { return vessel_; }
+
+private:
+  geometry::Vessel vessel_;
+};
+
+}  // namespace biofsi::dpd

@@ -1,0 +1,57 @@
+// The chapter-6 system on a small straight vessel (D = 8, a cell of d = 5): the membrane
+// keeps plasma and cytoplasm apart (no leaks), conserves its area and volume at rest, and
+// the body force carries the cell downstream.
+#include <gtest/gtest.h>
+
+#include "ctc/system.hpp"
+
+using namespace biofsi::ctc;
+
+namespace {
+
+CtcParameters small_case() {
+  CtcParameters p;
+  p.vessel = VesselKind::straight;
+  p.layout.diameter = 8.0;
+  p.layout.outer_bend_radius = p.layout.middle_bend_radius = 5.0;
+  p.layout.bend_angle = 0.2;
+  p.layout.straight_length = 5.0;  // centreline length 2 * 5 + 2 * 0.2 * 10 = 14
+  p.cell.diameter = 5.0;
+  p.cell.release_height = 4.0;
+  p.cell.mesh_level = 3;
+  p.fluid.dt = 1e-3;
+  p.adhesion = false;
+  p.run.equilibration_steps = 100;
+  return p;
+}
+
+}  // namespace
+
+TEST(CtcSystem, CellAtRestKeepsItsFluidsApartAndItsShape) {
+  CtcParameters p = small_case();
+  p.fluid.force_density = 0.0;
+  CtcSystem system(p);
+  EXPECT_EQ(system.leaks(), 0);
+  const CellState start = system.cell_state();
+  EXPECT_NEAR(start.centre.z(), 4.0, 1e-9);
+  for (int n = 0; n < 300; ++n) system.step();
+  const CellState end = system.cell_state();
+  EXPECT_EQ(system.leaks(), 0);
+  EXPECT_NEAR(end.area / start.area, 1.0, 0.01);
+  EXPECT_NEAR(end.volume / start.volume, 1.0, 0.01);
+  EXPECT_LT((end.centre - start.centre).norm(), 0.2);  // Brownian only
+}
+
+TEST(CtcSystem, BodyForceCarriesTheCellDownstream) {
+  CtcParameters p = small_case();
+  p.fluid.force_density = 30.0;  // 10 per particle: v ~ 10 t at first
+  CtcSystem system(p);
+  for (int n = 0; n < 300; ++n) system.step();
+  const CellState s = system.cell_state();
+  EXPECT_EQ(system.leaks(), 0);
+  // After t = 0.3 the free acceleration would give v = 3; the walls' drag keeps it below.
+  EXPECT_GT(s.velocity.y(), 1.0);
+  EXPECT_LT(s.velocity.y(), 3.1);
+  EXPECT_GT(s.travelled, 0.1);
+  EXPECT_LT(std::abs(s.velocity.x()) + std::abs(s.velocity.z()), 0.3 * s.velocity.y());
+}
