@@ -9,7 +9,7 @@ CASES    := $(notdir $(patsubst %/check.cpp,%,$(wildcard validation/*/check.cpp)
 
 .PHONY: deps build debug test validate bench stress demo figures clean \
         reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6 \
-        figures-chapter4 figures-chapter5
+        figures-chapter4 figures-chapter5 figures-chapter6
 
 deps:
 	@bash .ci/deps.sh
@@ -55,7 +55,7 @@ reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6: bui
 	bash reproductions/$(subst reproduce-,,$@)/run.sh $(BUILD) $(PROFILE)
 
 # Redraw the figures, comparison table and report of a finished (or partial) sweep.
-figures-chapter4 figures-chapter5:
+figures-chapter4 figures-chapter5 figures-chapter6:
 	$(PYTHON) paper-figures/$(subst figures-,,$@).py results/$(subst figures-,,$@)/$(PROFILE) reproductions/$(subst figures-,,$@)/REPORT.md
 
 clean:

@@ -4,7 +4,7 @@
 #   BIOFSI   the biofsi program
 #   CASES    a case list: one line per case, "name|scene.ini|--set k=v --set k=v ..."
 #            ('#' lines are comments); paths relative to the list's folder
-#   PROFILE  smoke | quick | thesis: the resolution and cycle control of every case
+#   PROFILE  smoke | quick | thesis: the resolution and run control of every case
 #   OUT      results folder: OUT/<name>/ holds each case's run (summary.csv, series.csv, ...)
 # ONLY=name1,name2 restricts the sweep to those cases. Cases run in parallel (JOBS, default: the number of cores, one OpenMP thread
 # each); a case whose summary.csv exists is skipped, so a rerun continues a
@@ -22,23 +22,37 @@ here=$(dirname "$cases")
 mkdir -p "$out"
 out=$(realpath "$out")
 
-case $profile in
-  smoke)  settings="--set resolution.cells_per_length=10 --set run.min_periods=1 --set run.max_periods=1 --set run.samples_per_period=40" ;;
-  quick)  settings="--set resolution.cells_per_length=10 --set run.min_periods=3 --set run.max_periods=10 --set run.periodic_tolerance=0.02" ;;
-  thesis) settings="--set resolution.cells_per_length=60 --set run.min_periods=3 --set run.max_periods=12 --set run.periodic_tolerance=0.01" ;;
-  *) echo "sweep.sh: PROFILE '$profile' must be smoke, quick or thesis" >&2; exit 2 ;;
-esac
+# The program and each profile's settings: the cilium cases (chapters 4, 5) by default; a
+# sweep.conf beside the case list overrides them (chapter 6: biofsi ctc, with seeds: every
+# case then runs once per seed as <name>_s<seed> with --set run.seed=<seed>).
+program=cilium
+profile_settings() {
+  case $1 in
+    smoke)  echo "--set resolution.cells_per_length=10 --set run.min_periods=1 --set run.max_periods=1 --set run.samples_per_period=40" ;;
+    quick)  echo "--set resolution.cells_per_length=10 --set run.min_periods=3 --set run.max_periods=10 --set run.periodic_tolerance=0.02" ;;
+    thesis) echo "--set resolution.cells_per_length=60 --set run.min_periods=3 --set run.max_periods=12 --set run.periodic_tolerance=0.01" ;;
+    *) return 1 ;;
+  esac
+}
+profile_seeds() { echo ""; }  # no seeds: one run per case
+[[ -f $here/sweep.conf ]] && source "$here/sweep.conf"
+settings=$(profile_settings "$profile") || { echo "sweep.sh: PROFILE '$profile' must be smoke, quick or thesis" >&2; exit 2; }
+seeds=$(profile_seeds "$profile")
 
 : > "$out/commands.txt"
 pending=()
 while IFS='|' read -r name scene sets; do
   [[ -z $name || $name == \#* ]] && continue
   [[ -n ${ONLY:-} && ,$ONLY, != *,$name,* ]] && continue
-  # The run folder is OUT/<name>/<name>: results root OUT/<name>, run id = name.
-  cmd="OMP_NUM_THREADS=1 $biofsi cilium $here/$scene $sets $settings --results $out/$name.run --run-id $name"
-  echo "$cmd" >> "$out/commands.txt"
-  if [[ -s $out/$name/summary.csv ]]; then echo "sweep: $name done already (skipped)"; continue; fi
-  pending+=("$name")
+  for seed in ${seeds:-none}; do
+    run=$name seed_set=""
+    [[ $seed != none ]] && run=${name}_s$seed seed_set="--set run.seed=$seed"
+    # The run folder is OUT/<run>/<run>: results root OUT/<run>, run id = run.
+    cmd="OMP_NUM_THREADS=1 $biofsi $program $here/$scene $sets $seed_set $settings --results $out/$run.run --run-id $run"
+    echo "$cmd" >> "$out/commands.txt"
+    if [[ -s $out/$run/summary.csv ]]; then echo "sweep: $run done already (skipped)"; continue; fi
+    pending+=("$run")
+  done
 done < "$cases"
 
 total=$(wc -l < "$out/commands.txt")
@@ -53,7 +67,7 @@ SLURM
 
 run_case() {  # name: runs its command line, then moves the run folder to OUT/<name>
   local name=$1 line
-  line=$(grep -F -- "--run-id $name" "$out/commands.txt" | head -1)
+  line=$(awk -v n="$name" '$NF == n' "$out/commands.txt" | head -1)  # the line ending in --run-id <name>
   rm -rf "$out/$name.run"
   if eval "$line" > "$out/$name.log" 2>&1; then
     rm -rf "$out/$name" && mv "$out/$name.run/"*/"$name" "$out/$name" && rm -rf "$out/$name.run"

@@ -1,5 +1,7 @@
 #include "adhesion/parameters.hpp"
 
+#include "core/checks.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,11 +10,8 @@ namespace biofsi::adhesion {
 
 namespace {
 
-void require(bool ok, const char* field, double value, const char* range) {
-  if (ok) return;
-  std::ostringstream s;
-  s << "adhesion: " << field << " = " << value << " is outside the allowed range " << range;
-  throw std::invalid_argument(s.str());
+void require(bool ok, std::string_view field, double value, std::string_view range) {
+  require_in_range(ok, "adhesion", field, value, range);
 }
 
 bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }

@@ -1,5 +1,7 @@
 #include "cilium/parameters.hpp"
 
+#include "core/checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,11 +11,8 @@
 namespace biofsi::cilium {
 
 namespace {
-void require(bool ok, const char* name, double value, const char* range) {
-  if (ok) return;
-  std::ostringstream m;
-  m << "cilium parameter " << name << " = " << value << " is outside the allowed range " << range;
-  throw std::invalid_argument(m.str());
+void require(bool ok, std::string_view name, double value, std::string_view range) {
+  require_in_range(ok, "cilium", name, value, range);
 }
 int cells(double metres, double dx, const char* name) {
   const double n = metres / dx;

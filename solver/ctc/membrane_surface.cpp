@@ -98,17 +98,37 @@ bool MembraneSurface::nearest(const Vec3& x, SurfacePoint& out) const {
         }
       }
   if (best_triangle < 0) return false;
-  const auto& tri = triangles_[best_triangle];
+  out = interpolate(best_triangle, x, best_point, best_weights);
+  return true;
+}
+
+SurfacePoint MembraneSurface::interpolate(int triangle, const Vec3& x, const Vec3& point, const Vec3& weights) const {
+  const auto& tri = triangles_[triangle];
   Vec3 n = Vec3::Zero(), u = Vec3::Zero();
   for (int c = 0; c < 3; ++c) {
-    n += best_weights[c] * vertex_normal_.col(tri[c]);
-    u += best_weights[c] * v_.col(tri[c]);
+    n += weights[c] * vertex_normal_.col(tri[c]);
+    u += weights[c] * v_.col(tri[c]);
   }
-  out.point = best_point;
+  SurfacePoint out;
+  out.point = point;
   out.normal = n.normalized();
   out.velocity = u;
-  out.distance = (x - best_point).dot(out.normal);
-  return true;
+  out.distance = (x - point).dot(out.normal);
+  return out;
+}
+
+SurfacePoint MembraneSurface::nearest_anywhere(const Vec3& x) const {
+  double best = INFINITY;
+  int best_triangle = 0;
+  Vec3 best_point, best_weights;
+  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
+    const auto& tri = triangles_[t];
+    Vec3 w;
+    const Vec3 p = closest_point_on_triangle(x, x_.col(tri[0]), x_.col(tri[1]), x_.col(tri[2]), w);
+    const double d2 = (x - p).squaredNorm();
+    if (d2 < best) best = d2, best_triangle = t, best_point = p, best_weights = w;
+  }
+  return interpolate(best_triangle, x, best_point, best_weights);
 }
 
 bool MembraneSurface::near_surface(const Vec3& x) const {
@@ -117,9 +137,12 @@ bool MembraneSurface::near_surface(const Vec3& x) const {
 }
 
 bool MembraneSurface::inside(const Vec3& x) const {
+  const double r = (x - centroid_).norm();
+  if (r < inner_ - reach_) return true;
+  if (r > outer_ + reach_) return false;
   SurfacePoint s;
-  if (near_surface(x) && nearest(x, s)) return s.distance < 0;
-  return (x - centroid_).norm() < inner_;
+  if (!nearest(x, s)) s = nearest_anywhere(x);
+  return s.distance < 0;
 }
 
 }  // namespace biofsi::ctc

@@ -39,9 +39,12 @@ public:
 
   // The closest membrane point within `reach` of x; false when no triangle is that close.
   bool nearest(const Vec3& x, SurfacePoint& out) const;
-  // Inside the cell: by the side of the nearest point when one is within reach, else by the
-  // distance from the centroid (then the point is far from the surface, so a star-shaped
-  // cell's inner radius decides).
+  // The closest membrane point at any distance (all triangles: for the rare points of
+  // inside() between the inner and outer radius but further than reach from the surface).
+  SurfacePoint nearest_anywhere(const Vec3& x) const;
+  // Inside the cell: by the side of the nearest membrane point, which is found among the
+  // triangles within reach, else among all of them; a point closer to the centroid than
+  // inner - reach is inside without a search.
   bool inside(const Vec3& x) const;
 
   const Vec3& centroid() const { return centroid_; }
@@ -56,6 +59,7 @@ private:
   using Cell = std::array<long, 3>;
   Cell cell_of(const Vec3& x) const;
   static std::uint64_t key(const Cell& c);
+  SurfacePoint interpolate(int triangle, const Vec3& x, const Vec3& point, const Vec3& weights) const;
 
   std::vector<membrane::Triangle> triangles_;
   double reach_;

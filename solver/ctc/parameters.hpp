@@ -14,7 +14,11 @@
 //  * the membrane vertices are DPD particles of their own type: with the fluid and the wall
 //    they interact like fluid (a = 25, gamma = 4.5: no-slip coupling), with each other only
 //    through the membrane energy (a = gamma = 0), and plasma/cytoplasm bounce back from the
-//    membrane (MembraneSurface);
+//    membrane (MembraneSurface); at the vessel wall the fluid bounces back (no slip) while
+//    the vertices reflect specularly (only their normal velocity reverses): bounce-back of
+//    a vertex at a contact moving at ~25 r_c per time unit throws it against its neighbours
+//    and tore the membrane (a WLC spring past l_max at t = 3.08 of the curved f = 30 case);
+//    the no-slip of the membrane comes from its DPD friction with the wall particles;
 //  * the membrane's shear modulus mu0 = 1472 (6.3 uN/m, Fedosov 2010): Table 6.1 has none;
 //  * receptors on mesh vertices (mesh level 4: 2562 vertices, n_r A_vertex = 0.46 <= 1),
 //    ligands uniformly over one period of the wall.

@@ -117,6 +117,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
 
   sim_ = std::make_unique<dpd::Simulation>(box, fluid, std::move(particles));
   sim_->set_reflecting_boundary(wall_);
+  sim_->set_specular_types({vertex});
   const double per_particle = p_.fluid.force_density / p_.fluid.number_density;
   std::shared_ptr<const dpd::VesselWall> wall = wall_;
   sim_->set_body_force_field([wall, per_particle](const Vec3& x) {
@@ -218,20 +219,21 @@ CellState CtcSystem::cell_state() const {
   return s;
 }
 
-int CtcSystem::leaks() const {
+std::vector<CtcSystem::Leak> CtcSystem::leaked_particles() const {
   const auto& p = sim_->particles();
   const std::vector<std::uint32_t> index = p.index_by_id();
   MembraneSurface surface = surface_;
   surface.update(unwrapped_vertices(p, index), vertex_velocities());
   const dpd::Box& box = sim_->box();
   const Vec3 c = surface.centroid();
-  int leaks = 0;
-  const long n = static_cast<long>(p.size());
-#pragma omp parallel for reduction(+ : leaks) schedule(static)
-  for (long i = 0; i < n; ++i) {
+  std::vector<Leak> leaks;
+  for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != plasma && p.type[i] != cytoplasm) continue;
-    const bool inside = surface.inside(c + box.minimum_image(p.position(i) - c));
-    leaks += inside != (p.type[i] == cytoplasm);
+    const Vec3 r = c + box.minimum_image(p.position(i) - c);
+    if (surface.inside(r) == (p.type[i] == cytoplasm)) continue;
+    SurfacePoint s;
+    const double d = surface.near_surface(r) && surface.nearest(r, s) ? s.distance : NAN;
+    leaks.push_back({to_thesis(r), p.type[i], d, wall_->signed_distance(p.position(i))});
   }
   return leaks;
 }

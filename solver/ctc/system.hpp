@@ -39,7 +39,14 @@ public:
 
   CellState cell_state() const;
   // Plasma particles inside the membrane plus cytoplasm particles outside it (should be 0).
-  int leaks() const;
+  int leaks() const { return static_cast<int>(leaked_particles().size()); }
+  struct Leak {
+    Vec3 position;            // thesis frame, the image nearest the cell
+    int type;                 // plasma or cytoplasm
+    double membrane_distance; // signed distance from the membrane (NaN: none within reach)
+    double wall_distance;     // signed distance from the vessel wall (phi)
+  };
+  std::vector<Leak> leaked_particles() const;
   // Membrane vertices in the thesis frame (unwrapped) and their velocities.
   Eigen::Matrix3Xd vertex_positions() const;
   Eigen::Matrix3Xd vertex_velocities() const;

@@ -95,6 +95,8 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
                         "volume", "area_ratio", "volume_ratio", "leaks"});
   io::CsvWriter events(directory / "bond_events.csv",
                        {"time", "formed", "receptor", "ligand", "ligand_x", "ligand_y", "ligand_z", "ligand_arclength"});
+  io::CsvWriter leak_rows(directory / "leaks.csv",
+                          {"time", "x", "y", "z", "type", "membrane_distance", "wall_distance"});
   SnapshotWriter snapshots(directory, system);
 
   const CellState initial = system.cell_state();
@@ -109,7 +111,13 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   const auto sample = [&](const CellState& c) {
     const double offset = system.axis_offset(c.centre);
     const int bonds = system.adhesion() ? system.bonds().bond_count() : 0;
-    const int leaks = system.leaks();
+    const auto leaked = system.leaked_particles();
+    const int leaks = static_cast<int>(leaked.size());
+    for (std::size_t k = 0; k < std::min<std::size_t>(leaked.size(), 50); ++k) {  // where and how, for diagnosis
+      const auto& l = leaked[k];
+      leak_rows.row({system.time(), l.position.x(), l.position.y(), l.position.z(), double(l.type), l.membrane_distance,
+                     l.wall_distance});
+    }
     series.row({system.time(), c.centre.x(), c.centre.y(), c.centre.z(), c.velocity.x(), c.velocity.y(), c.velocity.z(),
                 c.velocity.norm(), c.travelled, offset, double(bonds), c.area, c.volume, c.area / initial.area,
                 c.volume / initial.volume, double(leaks)});

@@ -6,6 +6,8 @@
 //                    their ratios to the reference, plasma/cytoplasm leaks (Fig. 6.3-6.7)
 //   bond_events.csv  every bond formed or broken: time, receptor, ligand, ligand position
 //                    and centreline arclength (the formation sites, hotspots, Fig. 6.6/6.7)
+//   leaks.csv        particles found on the wrong side of the membrane at a sample (up to 50
+//                    per sample): position, type, distances from the membrane and the wall
 //   bond_histogram.csv  fraction of the steps spent with each bond number (Fig. 6.4b/6.6d)
 //   summary.csv      the numbers chapter 6 quotes for this case (one row, see TransitSummary)
 //   membrane.pvd + membrane_NNNN.vtp   membrane snapshots for ParaView (Fig. 6.2)

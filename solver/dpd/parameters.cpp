@@ -1,5 +1,7 @@
 #include "dpd/parameters.hpp"
 
+#include "core/checks.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -9,11 +11,8 @@ namespace biofsi::dpd {
 
 namespace {
 
-void require(bool ok, const std::string& name, double value, const std::string& range) {
-  if (ok) return;
-  std::ostringstream s;
-  s << "dpd: parameter " << name << " = " << value << " is outside the allowed range " << range;
-  throw std::invalid_argument(s.str());
+void require(bool ok, std::string_view name, double value, std::string_view range) {
+  require_in_range(ok, "dpd", name, value, range);
 }
 
 }  // namespace

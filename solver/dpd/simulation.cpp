@@ -47,6 +47,16 @@ void Simulation::set_reflecting_boundary(std::shared_ptr<const WallGeometry> geo
   wall_ = std::move(geometry);
 }
 
+void Simulation::set_specular_types(const std::vector<int>& types) {
+  specular_.assign(static_cast<std::size_t>(params_.pairs.types()), 0);
+  for (int t : types) {
+    if (t < 0 || t >= params_.pairs.types())
+      throw std::invalid_argument("dpd: specular type " + std::to_string(t) + " is outside [0, " +
+                                  std::to_string(params_.pairs.types()) + ")");
+    specular_[t] = 1;
+  }
+}
+
 Particles& Simulation::modify_particles() {
   forces_current_ = list_current_ = false;
   return p_;
@@ -103,9 +113,18 @@ void Simulation::reflect(std::size_t i) {
   const double phi = wall_->signed_distance(r);
   if (phi <= 0.0) return;
   // Mirror through the surface along its normal; bounce-back reverses every component.
-  Vec3 mirrored = box_.wrap(r - 2.0 * phi * wall_->outward_normal(r));
-  if (wall_->signed_distance(mirrored) > 0.0) mirrored = box_.wrap(r - phi * wall_->outward_normal(r));
+  const Vec3 n = wall_->outward_normal(r);
+  Vec3 mirrored = box_.wrap(r - 2.0 * phi * n);
+  if (wall_->signed_distance(mirrored) > 0.0) mirrored = box_.wrap(r - phi * n);
   p_.set_position(i, mirrored);
+  if (!specular_.empty() && specular_[p_.type[i]]) {
+    const Vec3 v = p_.velocity(i), w(wx_[i], wy_[i], wz_[i]);
+    // Reverse the normal part when it points out of the fluid (it may already point back in).
+    const Vec3 w_reflected = w - 2.0 * std::max(0.0, w.dot(n)) * n;
+    p_.set_velocity(i, v - 2.0 * std::max(0.0, v.dot(n)) * n);
+    wx_[i] = w_reflected.x(), wy_[i] = w_reflected.y(), wz_[i] = w_reflected.z();
+    return;
+  }
   p_.set_velocity(i, -p_.velocity(i));
   wx_[i] = -wx_[i], wy_[i] = -wy_[i], wz_[i] = -wz_[i];
 }

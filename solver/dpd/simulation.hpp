@@ -32,6 +32,10 @@ public:
   // Stops mobile particles from entering phi > 0 of the geometry: a particle that crossed
   // phi = 0 is mirrored back and its velocity reversed (bounce-back, no slip). nullptr: none.
   void set_reflecting_boundary(std::shared_ptr<const WallGeometry> geometry);
+  // Particles of these types are reflected specularly instead (only the normal velocity
+  // reverses): the vertices of a membrane, whose bounce-back at a fast-moving contact would
+  // throw one vertex against the flow while its neighbours follow it, tearing the springs.
+  void set_specular_types(const std::vector<int>& types);
   // Forces of other models (a cell membrane on its vertex particles, adhesion bonds):
   // called after the pair and body forces at every force evaluation, it adds to
   // particles.fx/fy/fz (find particles by id: the order changes). Empty: none.
@@ -92,6 +96,7 @@ private:
   BounceHook bounce_hook_;
   std::vector<Bounce> bounces_;
   std::shared_ptr<const WallGeometry> wall_;
+  std::vector<std::uint8_t> specular_;  // [type]: 1 = specular reflection
   long step_ = 0;
   long builds_ = 0;
   bool forces_current_ = false;

@@ -1,5 +1,7 @@
 #include "geometry/vessel.hpp"
 
+#include "core/checks.hpp"
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -8,11 +10,8 @@ namespace biofsi::geometry {
 
 namespace {
 
-void require(bool ok, const char* field, double value, const char* range) {
-  if (ok) return;
-  std::ostringstream s;
-  s << "geometry: " << field << " = " << value << " is outside the allowed range " << range;
-  throw std::invalid_argument(s.str());
+void require(bool ok, std::string_view field, double value, std::string_view range) {
+  require_in_range(ok, "geometry", field, value, range);
 }
 
 // Unit normal to t in the y-z plane, on the left (+90 degrees) of the heading.

@@ -1,5 +1,7 @@
 #include "structure/filament.hpp"
 
+#include "core/checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -11,13 +13,8 @@ namespace biofsi::structure {
 
 namespace {
 
-void require(bool ok, const std::string& name, double value, const std::string& range) {
-  if (ok)
-    return;
-  std::ostringstream msg;
-  msg << "FilamentParameters: " << name << " = " << value << " is outside the allowed range "
-      << range;
-  throw std::invalid_argument(msg.str());
+void require(bool ok, std::string_view name, double value, std::string_view range) {
+  require_in_range(ok, "FilamentParameters", name, value, range);
 }
 
 // The wall frame: unit normal n, unit e in the wall plane (Gram-Schmidt), b = n x e.

@@ -60,3 +60,22 @@ TEST(MembraneSurface, SidesOfASphereAndTheSurfaceVelocity) {
     }
   }
 }
+
+// A flattened cell (an ellipsoid with semi-axes 4.5, 4.5, 2): points inside but further than
+// reach from the membrane and further from the centroid than its inner radius are still
+// inside (the failure of a centroid-distance fallback).
+TEST(MembraneSurface, InsideAFlattenedCellFarFromItsMembrane) {
+  const auto sphere = biofsi::membrane::icosphere(4, 1.0);
+  Eigen::Matrix3Xd x = sphere.vertices();
+  x.row(0) *= 4.5, x.row(1) *= 4.5, x.row(2) *= 2.0;
+  MembraneSurface s(sphere, 1.0);
+  s.update(x, Eigen::Matrix3Xd::Zero(3, x.cols()));
+  EXPECT_NEAR(s.inner_radius(), 2.0, 1e-9);
+  for (double r : {3.0, 3.2, 3.4}) {
+    const Vec3 p(r, 0.0, 0.0);  // inner radius 2 < r, membrane 4.5 - r >= 1.1 > reach away
+    SurfacePoint q;
+    EXPECT_FALSE(s.nearest(p, q));
+    EXPECT_TRUE(s.inside(p)) << r;
+    EXPECT_FALSE(s.inside(Vec3(0.0, 0.0, 3.2)));  // outside above the flat face
+  }
+}
