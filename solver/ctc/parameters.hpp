@@ -12,13 +12,15 @@
 //    period (200 along y in the curved vessel, L_c = 279.9 in the straight one: the same
 //    centreline length), "to reach the vessel outlet";
 //  * the membrane vertices are DPD particles of their own type: with the fluid and the wall
-//    they interact like fluid (a = 25, gamma = 4.5: no-slip coupling), with each other only
-//    through the membrane energy (a = gamma = 0), and plasma/cytoplasm bounce back from the
-//    membrane (MembraneSurface); at the vessel wall the fluid bounces back (no slip) while
-//    the vertices reflect specularly (only their normal velocity reverses): bounce-back of
-//    a vertex at a contact moving at ~25 r_c per time unit throws it against its neighbours
-//    and tore the membrane (a WLC spring past l_max at t = 3.08 of the curved f = 30 case);
-//    the no-slip of the membrane comes from its DPD friction with the wall particles;
+//    they interact like fluid (a = 25, gamma = 4.5: the no-slip coupling to the fluid), with
+//    each other only through the membrane energy (a = gamma = 0), and plasma/cytoplasm bounce
+//    back from the membrane (MembraneSurface);
+//  * cell-wall contact is frictionless: vertex-wall pairs have the fluid's repulsion but no
+//    dissipative force (gamma = 0), and vertices that reach the wall reflect specularly (only
+//    the normal velocity reverses). With the fluid's gamma the frozen wall particles held
+//    the contact vertices of a cell sliding at ~25 r_c per time unit while the rest moved
+//    on, and tore the membrane (a WLC spring past l_max at t = 3.08 of the curved f = 30
+//    case, dt = 1e-3); the thesis says nothing about the contact model;
 //  * the membrane's shear modulus mu0 = 1472 (6.3 uN/m, Fedosov 2010): Table 6.1 has none;
 //  * receptors on mesh vertices (mesh level 4: 2562 vertices, n_r A_vertex = 0.46 <= 1),
 //    ligands uniformly over one period of the wall.
@@ -47,8 +49,9 @@ struct CellParameters {
   double release_height = 7.0;   // H0 (Table 6.1), above the lower wall at O
   double release_y = 0.0;
   int mesh_level = 4;            // icosphere subdivision
-  double membrane_repulsion = 25.0;  // a between membrane vertices and fluid / wall
-  double membrane_friction = 4.5;    // gamma between membrane vertices and fluid / wall
+  double membrane_repulsion = 25.0;    // a between membrane vertices and fluid / wall
+  double membrane_friction = 4.5;      // gamma between membrane vertices and fluid
+  double membrane_wall_friction = 0.0; // gamma between membrane vertices and wall particles
   membrane::MembraneParameters membrane;
 };
 

@@ -33,8 +33,8 @@ dpd::Parameters fluid_parameters(const CtcParameters& p) {
   f.dt = p.fluid.dt;
   f.seed = derived_seed(p.run.seed, 0);
   f.pairs = dpd::InteractionTable(type_count, p.fluid.repulsion, p.fluid.friction);
-  for (int t : {plasma, wall, cytoplasm})
-    f.pairs.set(vertex, t, p.cell.membrane_repulsion, p.cell.membrane_friction);
+  for (int t : {plasma, cytoplasm}) f.pairs.set(vertex, t, p.cell.membrane_repulsion, p.cell.membrane_friction);
+  f.pairs.set(vertex, wall, p.cell.membrane_repulsion, p.cell.membrane_wall_friction);
   f.pairs.set(vertex, vertex, 0.0, 0.0);  // the membrane holds together by its own energy
   return f;
 }
@@ -89,7 +89,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   const dpd::Particles snapshot =
       dpd::equilibrated_fluid(tile, p_.fluid.number_density, snapshot_fluid, p_.run.equilibration_steps);
   dpd::Particles particles = dpd::fill_with_walls(snapshot, tile, box, *wall_, wall_layer, plasma, wall);
-  for (std::size_t i = 0; i < particles.size(); ++i) particles.vx[i] = particles.vy[i] = particles.vz[i] = 0.0;
+  // At rest = no mean flow: the snapshot's thermal velocities (zero total momentum) stay.
 
   // The cell: a sphere of the membrane's reference shape; fluid inside becomes cytoplasm.
   release_centre_ = Vec3(0.0, p_.cell.release_y, p_.cell.release_height);
