@@ -41,10 +41,17 @@ seeds=$(profile_seeds "$profile")
 
 : > "$out/commands.txt"
 pending=()
-while IFS='|' read -r name scene sets; do
-  [[ -z $name || $name == \#* ]] && continue
-  [[ -n ${ONLY:-} && ,$ONLY, != *,$name,* ]] && continue
-  for seed in ${seeds:-none}; do
+lines=()
+while IFS= read -r line; do
+  [[ -z $line || $line == \#* ]] && continue
+  [[ -n ${ONLY:-} && ,$ONLY, != *,${line%%|*},* ]] && continue
+  lines+=("$line")
+done < "$cases"
+# Seed-major order: every case's first seed before any second one, so a sweep stopped
+# early has every case at least once.
+for seed in ${seeds:-none}; do
+  for line in "${lines[@]}"; do
+    IFS='|' read -r name scene sets <<< "$line"
     run=$name seed_set=""
     [[ $seed != none ]] && run=${name}_s$seed seed_set="--set run.seed=$seed"
     # The run folder is OUT/<run>/<run>: results root OUT/<run>, run id = run.
@@ -53,7 +60,7 @@ while IFS='|' read -r name scene sets; do
     if [[ -s $out/$run/summary.csv ]]; then echo "sweep: $run done already (skipped)"; continue; fi
     pending+=("$run")
   done
-done < "$cases"
+done
 
 total=$(wc -l < "$out/commands.txt")
 cat > "$out/slurm.sh" <<SLURM

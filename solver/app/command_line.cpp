@@ -19,6 +19,7 @@ constexpr Subcommand subcommands[] = {
     {"keys", Command::keys, false, false},   {"help", Command::help, false, false},
     {"cilium", Command::cilium, true, true}, {"cilium-keys", Command::cilium_keys, false, false},
     {"ctc", Command::ctc, true, true},       {"ctc-keys", Command::ctc_keys, false, false},
+    {"ctc-describe", Command::ctc_describe, true, false},
     {"--help", Command::help, false, false}, {"-h", Command::help, false, false},
     {"--version", Command::version, false, false},
 };
@@ -26,7 +27,7 @@ constexpr Subcommand subcommands[] = {
 const Subcommand& find_subcommand(const std::string& name) {
   for (const auto& s : subcommands)
     if (name == s.name) return s;
-  throw UsageError("unknown command '" + name + "' (expected run, describe, keys, cilium, cilium-keys, ctc, ctc-keys or help)");
+  throw UsageError("unknown command '" + name + "' (expected run, describe, keys, cilium, cilium-keys, ctc, ctc-describe, ctc-keys or help)");
 }
 
 po::options_description options_for(const Subcommand& sub) {
@@ -99,6 +100,8 @@ std::string usage_text() {
        "      print every key of a cilium scene\n"
        "  biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"
        "      one chapter-6 case: a tumor cell's transit through the curved or straight vessel (DPD)\n"
+       "  biofsi ctc-describe SCENE.ini [--set key=value ...]\n"
+       "      the case in physical and DPD units (Table 6.1), the fluid viscosity, Re, Mach and time-step checks\n"
        "  biofsi ctc-keys\n"
        "      print every key of a ctc scene\n"
        "  biofsi --version\n"

@@ -7,6 +7,7 @@
 //   biofsi cilium --resume RUN_DIR [--set run.key=value ...]
 //   biofsi cilium-keys
 //   biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
+//   biofsi ctc-describe SCENE.ini [--set key=value ...]
 //   biofsi ctc-keys
 //   biofsi help | --help | --version
 #include <filesystem>
@@ -17,7 +18,7 @@
 
 namespace biofsi::app {
 
-enum class Command { run, describe, keys, cilium, cilium_keys, ctc, ctc_keys, help, version };
+enum class Command { run, describe, keys, cilium, cilium_keys, ctc, ctc_describe, ctc_keys, help, version };
 
 struct CommandLine {
   Command command = Command::help;

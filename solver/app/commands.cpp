@@ -43,6 +43,7 @@ int dispatch(const CommandLine& cl) {
     case Command::cilium: return cilium_command(cl);
     case Command::cilium_keys: return cilium_keys_command();
     case Command::ctc: return ctc_command(cl);
+    case Command::ctc_describe: return ctc_describe_command(cl);
     case Command::ctc_keys: return ctc_keys_command();
     case Command::version:
       std::cout << "biofsi " << BIOFSI_GIT_REVISION << " (" << BIOFSI_BUILD_TYPE << ")\n";

@@ -17,6 +17,7 @@ int keys_command();                           // commands.cpp
 int cilium_command(const CommandLine& cl);    // cilium_run.cpp
 int cilium_keys_command();                    // commands.cpp
 int ctc_command(const CommandLine& cl);       // ctc_run.cpp
+int ctc_describe_command(const CommandLine& cl);  // ctc_describe.cpp
 int ctc_keys_command();                       // commands.cpp
 int dispatch(const CommandLine& cl);          // commands.cpp
 

@@ -49,6 +49,11 @@ group_ctc() {
   expect_bad ctc_too_big_cell "key 'cell.diameter'" ctc "$c/too_big_cell.ini"
   expect_bad ctc_coarse_mesh "key 'cell.mesh_level' = '3' is too coarse" ctc "$c/coarse_mesh.ini"
   expect_bad ctc_unknown_key "unknown key 'cell.bendng' (did you mean 'cell.bending'?)" ctc "$c/small.ini" --set cell.bendng=1
+  # ctc-describe converts Table 6.1 both ways and writes nothing: f = 30 is 1.284e5 N/m^3.
+  if (cd "$work" && "$biofsi" ctc-describe "$c/small.ini" >"$work/out" 2>"$work/err") \
+     && grep -q "force density f .* 128400 N/m^3" "$work/out" && grep -q "Mach number" "$work/out" \
+     && [[ ! -e "$work/results" ]]; then pass "ctc-describe"
+  else fail "ctc-describe: $(head -c 300 "$work/out") $(head -c 300 "$work/err")"; fi
   local results="$work/ctc"
   if ! "$biofsi" ctc "$c/small.ini" --results "$results" --run-id small >"$work/out" 2>"$work/err"; then
     fail "ctc small: exit $? ($(tail -c 300 "$work/err"))"; return
