@@ -49,6 +49,10 @@ struct CellParameters {
   double release_height = 7.0;   // H0 (Table 6.1), above the lower wall at O
   double release_y = 0.0;
   int mesh_level = 4;            // icosphere subdivision
+  // Membrane and bond forces sub-cycled this many times per DPD step (r-RESPA): a bond
+  // (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) and the WLC springs near l_max are far
+  // stiffer than the fluid's forces.
+  int substeps = 10;
   double membrane_repulsion = 25.0;    // a between membrane vertices and fluid / wall
   double membrane_friction = 4.5;      // gamma between membrane vertices and fluid
   double membrane_wall_friction = 0.0; // gamma between membrane vertices and wall particles

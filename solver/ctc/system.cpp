@@ -123,39 +123,36 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   sim_->set_body_force_field([wall, per_particle](const Vec3& x) {
     return Vec3(per_particle * wall->vessel().flow_direction(x));
   });
-  sim_->set_external_forces([this](dpd::Particles& p) { add_cell_forces(p); });
+  sim_->set_fast_forces(vertex_ids_, p_.cell.substeps,
+                        [this](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) { cell_forces(x, f); });
   sim_->set_moving_boundary(
       [this](const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) { bounce_off_membrane(p, out); });
 }
 
 Eigen::Matrix3Xd CtcSystem::unwrapped_vertices(const dpd::Particles& p,
                                                const std::vector<std::uint32_t>& index) const {
-  const dpd::Box& box = sim_->box();
-  const Vec3 first = p.position(index[vertex_ids_[0]]);
-  const Vec3 anchor = anchor_ + box.minimum_image(first - anchor_);
   Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(vertex_ids_.size()));
-  for (std::size_t k = 0; k < vertex_ids_.size(); ++k)
-    x.col(static_cast<Eigen::Index>(k)) = anchor + box.minimum_image(p.position(index[vertex_ids_[k]]) - first);
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) x.col(static_cast<Eigen::Index>(k)) = p.position(index[vertex_ids_[k]]);
+  return unwrapped(x);
+}
+
+Eigen::Matrix3Xd CtcSystem::unwrapped(const Eigen::Matrix3Xd& wrapped) const {
+  const dpd::Box& box = sim_->box();
+  const Vec3 first = wrapped.col(0);
+  const Vec3 anchor = anchor_ + box.minimum_image(first - anchor_);
+  Eigen::Matrix3Xd x(3, wrapped.cols());
+  for (Eigen::Index k = 0; k < wrapped.cols(); ++k) x.col(k) = anchor + box.minimum_image(wrapped.col(k) - first);
   return x;
 }
 
-void CtcSystem::add_cell_forces(dpd::Particles& p) {
-  const std::vector<std::uint32_t> index = p.index_by_id();
-  const Eigen::Matrix3Xd x = unwrapped_vertices(p, index);
-  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
+void CtcSystem::cell_forces(const Eigen::Matrix3Xd& wrapped, Eigen::Matrix3Xd& f) {
+  const Eigen::Matrix3Xd x = unwrapped(wrapped);
   membrane_->add_forces(x, f);
-  if (bonds_) {
-    const Eigen::Matrix3Xd r = adhesion::select_columns(x, receptors_);
-    Eigen::Matrix3Xd fr = Eigen::Matrix3Xd::Zero(3, r.cols());
-    bonds_->add_forces(r, fr);
-    for (std::size_t k = 0; k < receptors_.size(); ++k) f.col(receptors_[k]) += fr.col(static_cast<Eigen::Index>(k));
-  }
-  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) {
-    const std::uint32_t i = index[vertex_ids_[k]];
-    p.fx[i] += f(0, static_cast<Eigen::Index>(k));
-    p.fy[i] += f(1, static_cast<Eigen::Index>(k));
-    p.fz[i] += f(2, static_cast<Eigen::Index>(k));
-  }
+  if (!bonds_) return;
+  const Eigen::Matrix3Xd r = adhesion::select_columns(x, receptors_);
+  Eigen::Matrix3Xd fr = Eigen::Matrix3Xd::Zero(3, r.cols());
+  bonds_->add_forces(r, fr);
+  for (std::size_t k = 0; k < receptors_.size(); ++k) f.col(receptors_[k]) += fr.col(static_cast<Eigen::Index>(k));
 }
 
 // Plasma that entered the cell or cytoplasm that left it is mirrored through the membrane's

@@ -72,7 +72,9 @@ public:
 
 private:
   Eigen::Matrix3Xd unwrapped_vertices(const dpd::Particles& p, const std::vector<std::uint32_t>& index) const;
-  void add_cell_forces(dpd::Particles& p);
+  // The membrane's and the bonds' forces on the vertices (sub-cycled: dpd::Simulation::set_fast_forces).
+  void cell_forces(const Eigen::Matrix3Xd& wrapped, Eigen::Matrix3Xd& f);
+  Eigen::Matrix3Xd unwrapped(const Eigen::Matrix3Xd& wrapped) const;
   void bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out);
   Vec3 to_thesis(const Vec3& box_position) const { return box_position - origin_; }
 

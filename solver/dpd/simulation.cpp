@@ -57,8 +57,71 @@ void Simulation::set_specular_types(const std::vector<int>& types) {
   }
 }
 
+void Simulation::set_fast_forces(std::vector<std::uint32_t> ids, int substeps, FastForces fast) {
+  if (substeps < 1) throw std::invalid_argument("dpd: fast-force substeps " + std::to_string(substeps) + " < 1");
+  fast_ids_ = std::move(ids), fast_substeps_ = substeps, fast_hook_ = std::move(fast);
+  fast_forces_current_ = false;
+  locate_fast_particles();
+}
+
+void Simulation::locate_fast_particles() {
+  if (!fast_hook_) return;
+  fast_stale_ = false;
+  const std::vector<std::uint32_t> index = p_.index_by_id();
+  fast_index_.resize(fast_ids_.size());
+  is_fast_.assign(p_.size(), 0);
+  for (std::size_t k = 0; k < fast_ids_.size(); ++k) {
+    fast_index_[k] = index.at(fast_ids_[k]);
+    is_fast_[fast_index_[k]] = 1;
+  }
+}
+
+void Simulation::compute_fast_forces() {
+  const auto n = static_cast<Eigen::Index>(fast_index_.size());
+  fast_x_.resize(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) fast_x_.col(k) = p_.position(fast_index_[k]);
+  fast_f_.setZero(3, n);
+  fast_hook_(fast_x_, fast_f_);
+  fast_forces_current_ = true;
+}
+
+// Slow half kick, `substeps` fast velocity-Verlet steps, then (as for every particle) the
+// velocity is left at v(t) + dt/2 a_slow(t) + fast impulses, which finish_velocities()
+// completes with the slow half kick at t + dt; the predicted velocity is that velocity.
+void Simulation::advance_fast_particles() {
+  if (!fast_forces_current_) compute_fast_forces();
+  const double dt = params_.dt, h = dt / fast_substeps_, im = 1.0 / params_.mass;
+  const auto n = static_cast<Eigen::Index>(fast_index_.size());
+  Eigen::Matrix3Xd v(3, n), start(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::size_t i = fast_index_[k];
+    start.col(k) = p_.position(i);
+    v.col(k) = p_.velocity(i) + 0.5 * dt * im * p_.force(i);
+  }
+  Eigen::Matrix3Xd x = start;
+  for (int sub = 0; sub < fast_substeps_; ++sub) {
+    v += 0.5 * h * im * fast_f_;
+    x += h * v;
+    for (Eigen::Index k = 0; k < n; ++k) p_.set_position(fast_index_[k], box_.wrap(x.col(k)));
+    compute_fast_forces();
+    v += 0.5 * h * im * fast_f_;
+  }
+  const bool track = std::isfinite(largest_move2_);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const std::size_t i = fast_index_[k];
+    p_.set_velocity(i, v.col(k));
+    wx_[i] = v(0, k), wy_[i] = v(1, k), wz_[i] = v(2, k);
+    if (wall_) reflect(i);
+    if (track)
+      largest_move2_ = std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
+                                                    .squaredNorm());
+  }
+  if (wall_) fast_forces_current_ = false;  // a reflection may have moved one
+}
+
 Particles& Simulation::modify_particles() {
-  forces_current_ = list_current_ = false;
+  forces_current_ = list_current_ = fast_forces_current_ = false;
+  fast_stale_ = true;
   return p_;
 }
 
@@ -72,8 +135,10 @@ void Simulation::compute_forces() {
 }
 
 void Simulation::step() {
+  if (fast_hook_ && fast_stale_) locate_fast_particles();
   if (!forces_current_) compute_forces();
   advance_positions();
+  if (fast_hook_) advance_fast_particles();
   if (bounce_hook_) apply_bounces();
   ++step_;
   evaluate_forces();
@@ -91,7 +156,7 @@ void Simulation::advance_positions() {
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest) if (use_threads(n))
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.frozen[i]) {
+    if (p_.frozen[i] || (!is_fast_.empty() && is_fast_[i])) {  // fast ones: advance_fast_particles
       wx_[i] = p_.vx[i], wy_[i] = p_.vy[i], wz_[i] = p_.vz[i];
       continue;
     }
@@ -182,6 +247,7 @@ void Simulation::rebuild_neighbour_list() {
     // so the physics does not depend on the order.
     const std::vector<std::uint32_t> order = cells_.sorted();
     p_.permute(order);
+    locate_fast_particles();
     for (auto* w : {&wx_, &wy_, &wz_})
       if (w->size() == order.size()) apply_permutation(*w, order);
     cells_.build(p_);

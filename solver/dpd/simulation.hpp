@@ -41,6 +41,14 @@ public:
   // particles.fx/fy/fz (find particles by id: the order changes). Empty: none.
   using ForceHook = std::function<void(Particles&)>;
   void set_external_forces(ForceHook hook) { hook_ = std::move(hook); forces_current_ = false; }
+  // Stiff forces on a few particles (a membrane and its bonds), sub-cycled inside each step
+  // (impulse r-RESPA, Tuckerman, Berne & Martyna 1992): the particles with these ids get
+  // their slow forces (pair, body, the external hook) as half kicks at the two ends of the
+  // step and, in between, `substeps` velocity-Verlet steps of dt/substeps under the fast
+  // forces alone. `fast` gets their positions (columns in the order of `ids`, wrapped into
+  // the box) and sets their forces. The rest of the fluid steps as before.
+  using FastForces = std::function<void(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f)>;
+  void set_fast_forces(std::vector<std::uint32_t> ids, int substeps, FastForces fast);
   // A moving impermeable surface (a cell membrane between plasma and cytoplasm): called
   // after every position update, before the forces, it lists the particles that crossed it
   // with their mirrored positions and the surface velocity there; each gets bounce-back
@@ -79,6 +87,9 @@ private:
   void add_body_forces();
   void reflect(std::size_t i);
   void apply_bounces();
+  void locate_fast_particles();
+  void compute_fast_forces();
+  void advance_fast_particles();
   void check_types() const;
 
   Box box_;
@@ -94,6 +105,13 @@ private:
   std::function<Vec3(const Vec3&)> field_;
   ForceHook hook_;
   BounceHook bounce_hook_;
+  FastForces fast_hook_;
+  std::vector<std::uint32_t> fast_ids_, fast_index_;  // ids, and their current indices
+  std::vector<std::uint8_t> is_fast_;                 // [index]
+  int fast_substeps_ = 1;
+  Eigen::Matrix3Xd fast_x_, fast_f_;
+  bool fast_forces_current_ = false;
+  bool fast_stale_ = true;  // indices to be looked up again (new or reordered particles)
   std::vector<Bounce> bounces_;
   std::shared_ptr<const WallGeometry> wall_;
   std::vector<std::uint8_t> specular_;  // [type]: 1 = specular reflection
