@@ -33,10 +33,11 @@ io::SceneSchema make_schema() {
       .real("cell.release_y", 0.0, "um", "release position along y (0: the middle of the joined straights)")
       .integer("cell.mesh_level", 4, "", "icosphere subdivision (level 4: 2562 vertices; n_r needs >= 4 at d_c = 9)",
                Range::between(1, 6))
-      .integer("cell.substeps", 10, "", "membrane and bond forces sub-cycled this many times per DPD step (r-RESPA)",
+      .integer("cell.substeps", 40, "", "membrane and bond forces sub-cycled this many times per DPD step (r-RESPA)",
                Range::between(1, 1000))
       .real("cell.bending", 841.12, "", "K_b of eq. 86 (Table 6.1)", Range::at_least(0))
-      .real("cell.shear_modulus", 1472.0, "", "mu0 of the WLC-POW network (Fedosov 2010; not in the thesis)",
+      .real("cell.shear_modulus", 14720.0, "", "mu0 of the WLC-POW network (not in Table 6.1: 10x Fedosov 2010's red cell, "
+            "see solver/ctc/parameters.hpp)",
             Range::positive())
       .real("cell.global_area", 7.83e5, "", "K_area^tot of eq. 87 (Table 6.1)", Range::at_least(0))
       .real("cell.local_area", 1.21e3, "", "K_area of eq. 87 (Table 6.1)", Range::at_least(0))

@@ -21,7 +21,12 @@
 //    the contact vertices of a cell sliding at ~25 r_c per time unit while the rest moved
 //    on, and tore the membrane (a WLC spring past l_max at t = 3.08 of the curved f = 30
 //    case, dt = 1e-3); the thesis says nothing about the contact model;
-//  * the membrane's shear modulus mu0 = 1472 (6.3 uN/m, Fedosov 2010): Table 6.1 has none;
+//  * the membrane's shear modulus mu0 = 14720 (63 uN/m, ten times Fedosov 2010's red cell):
+//    Table 6.1 has none; a CTC is stiffer than a red cell (Table 6.1's K_b is 15 times the
+//    red cell's), and with the red cell's 6.3 uN/m the membrane tore at its first wall
+//    contact (a WLC spring past l_max at t = 3.12 of the curved f = 30 case, with or
+//    without sub-cycling), where the DPD fluid's dynamic pressure n u^2 ~ 2000 far exceeds
+//    mu0 / R ~ 330;
 //  * receptors on mesh vertices (mesh level 4: 2562 vertices, n_r A_vertex = 0.46 <= 1),
 //    ligands uniformly over one period of the wall.
 #include <cstdint>
@@ -51,12 +56,18 @@ struct CellParameters {
   int mesh_level = 4;            // icosphere subdivision
   // Membrane and bond forces sub-cycled this many times per DPD step (r-RESPA): a bond
   // (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) and the WLC springs near l_max are far
-  // stiffer than the fluid's forces.
-  int substeps = 10;
+  // stiffer than the fluid's forces. 40 at dt = 1e-3 (inner step 2.5e-5): with 10, the ~20
+  // bonds of the first wall contact (curved, f = 30, t = 3.2) drove a WLC spring past l_max.
+  int substeps = 40;
   double membrane_repulsion = 25.0;    // a between membrane vertices and fluid / wall
   double membrane_friction = 4.5;      // gamma between membrane vertices and fluid
   double membrane_wall_friction = 0.0; // gamma between membrane vertices and wall particles
-  membrane::MembraneParameters membrane;
+  // Table 6.1's membrane with mu0 = 14720 (see above).
+  membrane::MembraneParameters membrane = [] {
+    membrane::MembraneParameters m;
+    m.wlc.shear_modulus = 14720.0;
+    return m;
+  }();
 };
 
 struct RunControl {
