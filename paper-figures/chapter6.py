@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from figure_io import save
+from figure_io import read_scene, save
 import matplotlib.pyplot as plt  # noqa: E402  (figure_io selected the Agg backend)
 from matplotlib.colors import to_rgb  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
@@ -97,22 +97,6 @@ def read_table(path):
                 continue
     data = np.array(rows, float).reshape(-1, len(header))
     return {name: data[:, k] for k, name in enumerate(header)}
-
-
-def read_scene(path):
-    """scene.ini as {"section.key": "value"} (comments after '#' dropped)."""
-    scene, section = {}, ""
-    if not os.path.isfile(path):
-        return scene
-    with open(path) as f:
-        for line in f:
-            line = line.split("#", 1)[0].strip()
-            if line.startswith("[") and line.endswith("]"):
-                section = line[1:-1].strip()
-            elif "=" in line:
-                key, value = (p.strip() for p in line.split("=", 1))
-                scene[f"{section}.{key}" if section else key] = value
-    return scene
 
 
 class Run:

@@ -60,25 +60,7 @@ def read_summary(path):
 
 def read_scene(path):
     """The resolved scene.ini as {'section.key': value}; numbers as float where they parse."""
-    scene, section = {}, ""
-    if not os.path.exists(path):
-        return scene
-    with open(path) as f:
-        for raw in f:
-            line = raw.split("#", 1)[0].strip()
-            if not line:
-                continue
-            if line.startswith("[") and line.endswith("]"):
-                section = line[1:-1].strip()
-                continue
-            if "=" in line:
-                key, value = (part.strip() for part in line.split("=", 1))
-                full = f"{section}.{key}" if section else key
-                try:
-                    scene[full] = float(value)
-                except ValueError:
-                    scene[full] = value
-    return scene
+    return figure_io.read_scene(path, numbers=True)
 
 
 def read_table(path):

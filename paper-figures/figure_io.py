@@ -24,3 +24,27 @@ def save(fig, out_dir, name, dpi=200):
         fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     print("wrote", os.path.join(out_dir, name + ".{png,pdf}"))
+
+
+def read_scene(path, numbers=False):
+    """A resolved scene.ini as {'section.key': value} ('#' comments dropped); with numbers=True
+    the values that parse as numbers become floats. {} when the file is missing."""
+    scene, section = {}, ""
+    if not os.path.isfile(path):
+        return scene
+    with open(path) as f:
+        for raw in f:
+            line = raw.split("#", 1)[0].strip()
+            if line.startswith("[") and line.endswith("]"):
+                section = line[1:-1].strip()
+            elif "=" in line:
+                key, value = (part.strip() for part in line.split("=", 1))
+                scene[f"{section}.{key}" if section else key] = _number_or_text(value) if numbers else value
+    return scene
+
+
+def _number_or_text(value):
+    try:
+        return float(value)
+    except ValueError:
+        return value

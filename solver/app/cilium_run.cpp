@@ -5,6 +5,7 @@
 
 #include "app/cilium_scene.hpp"
 #include "app/commands.hpp"
+#include "app/study_run.hpp"
 #include <filesystem>
 
 #include "io/run_directory.hpp"
@@ -40,17 +41,11 @@ int cilium_command(const CommandLine& cl) {
                                    : io::RunDirectory::create(cl.results, scene,
                                                               {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
-  try {
+  return run_study_and_close(run, scene, [&] {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());
-    run.close(io::RunOutcome::finished);
     std::printf("biofsi cilium: %s: %d periods (%s) in %.3g s\n", run.root().string().c_str(), r.periods,
                 r.periodic ? "periodic" : "NOT periodic within run.max_periods", r.seconds);
-    return exit_code::done;
-  } catch (const std::runtime_error& e) {
-    std::cerr << "biofsi: scene " << scene.file().string() << ": " << e.what() << "\n";
-    run.close(io::RunOutcome::unstable, e.what());
-    return exit_code::unstable;
-  }
+  });
 }
 
 }  // namespace biofsi::app

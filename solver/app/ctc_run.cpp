@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/ctc_scene.hpp"
+#include "app/study_run.hpp"
 #include "ctc/transit.hpp"
 #include "io/run_directory.hpp"
 
@@ -20,20 +21,14 @@ int ctc_command(const CommandLine& cl) {
   io::RunDirectory run =
       io::RunDirectory::create(cl.results, scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
-  try {
+  return run_study_and_close(run, scene, [&] {
     const ctc::TransitSummary r = ctc::run_transit(p, run.root());
-    run.close(io::RunOutcome::finished);
     std::printf("biofsi ctc: %s: %s at t = %.4g (%ld steps, %zu particles) in %.3g s; mean bonds %.4g, max %d, "
                 "area expansion max %.3g%%, leaks max %d\n",
                 run.root().string().c_str(), r.finished ? "transit done" : "transit NOT done by run.max_time",
                 r.transit_time, r.steps, r.particles, r.seconds, r.mean_bonds, r.max_bonds, 100 * r.max_area_expansion,
                 r.max_leaks);
-    return exit_code::done;
-  } catch (const std::runtime_error& e) {
-    std::cerr << "biofsi: scene " << scene.file().string() << ": " << e.what() << "\n";
-    run.close(io::RunOutcome::unstable, e.what());
-    return exit_code::unstable;
-  }
+  });
 }
 
 }  // namespace biofsi::app

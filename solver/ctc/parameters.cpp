@@ -23,6 +23,22 @@ VesselKind vessel_kind_from_string(const std::string& s) {
 
 std::string to_string(VesselKind k) { return k == VesselKind::curved ? "curved" : "straight"; }
 
+CtcParameters small_straight_case() {
+  CtcParameters p;
+  p.vessel = VesselKind::straight;
+  p.layout.diameter = 8.0;
+  p.layout.outer_bend_radius = p.layout.middle_bend_radius = 5.0;
+  p.layout.bend_angle = 0.2;
+  p.layout.straight_length = 5.0;  // centreline length 2 * 5 + 2 * 0.2 * 10 = 14
+  p.cell.diameter = 5.0;
+  p.cell.release_height = 4.0;
+  p.cell.mesh_level = 3;
+  p.fluid.dt = 1e-3;
+  p.adhesion = false;
+  p.run.equilibration_steps = 100;
+  return p;
+}
+
 double receptors_per_vertex(const CellParameters& cell, double receptor_density) {
   const membrane::TriangleMesh mesh = membrane::icosphere(cell.mesh_level, 0.5 * cell.diameter);
   Eigen::Matrix3Xi triangles(3, static_cast<Eigen::Index>(mesh.triangles().size()));

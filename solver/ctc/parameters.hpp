@@ -55,9 +55,11 @@ struct CellParameters {
   double release_y = 0.0;
   int mesh_level = 4;            // icosphere subdivision
   // Membrane and bond forces sub-cycled this many times per DPD step (r-RESPA): a bond
-  // (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) and the WLC springs near l_max are far
-  // stiffer than the fluid's forces. 40 at dt = 1e-3 (inner step 2.5e-5): with 10, the ~20
-  // bonds of the first wall contact (curved, f = 30, t = 3.2) drove a WLC spring past l_max.
+  // (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) is far stiffer than the fluid's forces,
+  // and a WLC spring's stiffness grows as 1/(1 - l/l_max)^3. Measured (curved, f = 30,
+  // dt = 1e-3): with 10, the ~20 bonds of the first wall contact drove a spring past l_max
+  // at t = 3.22, and so did 10 raised to 40 only while a spring was beyond l/l_max = 0.7
+  // (t = 3.24: the stretching is faster than one step); 40 throughout ran to t = 8.
   int substeps = 40;
   double membrane_repulsion = 25.0;    // a between membrane vertices and fluid / wall
   double membrane_friction = 4.5;      // gamma between membrane vertices and fluid
@@ -90,6 +92,10 @@ struct CtcParameters {
   // Throws std::invalid_argument naming the field, its value and the allowed range.
   void validate() const;
 };
+
+// A small straight vessel (D = 8, centreline 14) with a d_c = 5 cell on a level-3 mesh, no
+// adhesion, dt = 1e-3: a few thousand particles, for unit tests and quick validations.
+CtcParameters small_straight_case();
 
 // The most receptors one vertex of the reference mesh would carry, n_r * max vertex area:
 // receptor placement (adhesion::receptor_sites) needs it <= 1, i.e. a fine enough mesh.

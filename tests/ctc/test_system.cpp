@@ -7,28 +7,9 @@
 
 using namespace biofsi::ctc;
 
-namespace {
-
-CtcParameters small_case() {
-  CtcParameters p;
-  p.vessel = VesselKind::straight;
-  p.layout.diameter = 8.0;
-  p.layout.outer_bend_radius = p.layout.middle_bend_radius = 5.0;
-  p.layout.bend_angle = 0.2;
-  p.layout.straight_length = 5.0;  // centreline length 2 * 5 + 2 * 0.2 * 10 = 14
-  p.cell.diameter = 5.0;
-  p.cell.release_height = 4.0;
-  p.cell.mesh_level = 3;
-  p.fluid.dt = 1e-3;
-  p.adhesion = false;
-  p.run.equilibration_steps = 100;
-  return p;
-}
-
-}  // namespace
 
 TEST(CtcSystem, CellAtRestKeepsItsFluidsApartAndItsShape) {
-  CtcParameters p = small_case();
+  CtcParameters p = small_straight_case();
   p.fluid.force_density = 0.0;
   CtcSystem system(p);
   EXPECT_EQ(system.leaks(), 0);
@@ -43,7 +24,7 @@ TEST(CtcSystem, CellAtRestKeepsItsFluidsApartAndItsShape) {
 }
 
 TEST(CtcSystem, BodyForceCarriesTheCellDownstream) {
-  CtcParameters p = small_case();
+  CtcParameters p = small_straight_case();
   p.fluid.force_density = 30.0;  // 10 per particle: v ~ 10 t at first
   CtcSystem system(p);
   for (int n = 0; n < 300; ++n) system.step();

@@ -27,23 +27,8 @@ namespace bv = biofsi::validation;
 
 namespace {
 
-CtcParameters small_case() {
-  CtcParameters p;
-  p.vessel = VesselKind::straight;
-  p.layout.diameter = 8.0;
-  p.layout.outer_bend_radius = p.layout.middle_bend_radius = 5.0;
-  p.layout.bend_angle = 0.2;
-  p.layout.straight_length = 5.0;
-  p.cell.diameter = 5.0;
-  p.cell.release_height = 4.0;
-  p.cell.mesh_level = 3;
-  p.adhesion = false;
-  p.run.equilibration_steps = 200;
-  return p;
-}
-
 CtcParameters case_for(bool quick) {
-  CtcParameters p = quick ? small_case() : CtcParameters{};
+  CtcParameters p = quick ? small_straight_case() : CtcParameters{};
   p.run.equilibration_steps = 300;
   return p;
 }
