@@ -68,6 +68,16 @@ io::SceneSchema make_schema() {
   return s;
 }
 
+// validate()'s messages read "ctc: <key> = <value> is outside ..." with the scene's key names;
+// a message naming no scene key (a layout or membrane field) is reported against "name".
+std::string scene_key_named_in(const std::string& message) {
+  const std::string prefix = "ctc: ";
+  const auto end = message.find(" = ");
+  if (message.rfind(prefix, 0) != 0 || end == std::string::npos) return "name";
+  const std::string key = message.substr(prefix.size(), end - prefix.size());
+  return ctc_scene_schema().find(key) ? key : "name";
+}
+
 }  // namespace
 
 const io::SceneSchema& ctc_scene_schema() {
@@ -123,23 +133,16 @@ ctc::CtcParameters build_ctc_case(const io::Scene& s) {
   p.run.snapshot_interval = s.real("run.snapshot_interval");
   p.run.seed = static_cast<std::uint64_t>(s.integer("run.seed"));
   p.run.equilibration_steps = s.integer("run.equilibration_steps");
-  const double margin = 0.5 * p.cell.diameter + 0.5;
-  if (p.cell.diameter >= p.layout.diameter - 2.0)
-    s.fail("cell.diameter", "must be below vessel.diameter - 2 (= " + std::to_string(p.layout.diameter - 2.0) + ")");
-  if (p.cell.release_height < margin || p.cell.release_height > p.layout.diameter - margin)
-    s.fail("cell.release_height", "must keep the cell inside the vessel: [" + std::to_string(margin) + ", " +
-                                      std::to_string(p.layout.diameter - margin) + "]");
-  if (p.run.sample_interval < p.fluid.dt) s.fail("run.sample_interval", "must be at least fluid.dt");
-  if (p.adhesion) {
-    const double per_vertex = ctc::receptors_per_vertex(p.cell, p.bonds.receptor_density);
-    if (per_vertex > 1.0)
-      s.fail("cell.mesh_level", "is too coarse for adhesion.receptor_density: a vertex would carry " +
-                                    std::to_string(per_vertex) + " receptors (at most 1; raise the level)");
-  }
+  // The cross-key ranges are validate()'s; a mesh too coarse for the receptors gets its reason.
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
-    s.fail("name", e.what());
+    const std::string key = scene_key_named_in(e.what());
+    if (key == "cell.mesh_level" && p.adhesion)
+      s.fail(key, "is too coarse for adhesion.receptor_density: a vertex would carry " +
+                      std::to_string(ctc::receptors_per_vertex(p.cell, p.bonds.receptor_density)) +
+                      " receptors (at most 1; raise the level)");
+    s.fail(key, e.what());
   }
   return p;
 }

@@ -41,10 +41,7 @@ CtcParameters small_straight_case() {
 
 double receptors_per_vertex(const CellParameters& cell, double receptor_density) {
   const membrane::TriangleMesh mesh = membrane::icosphere(cell.mesh_level, 0.5 * cell.diameter);
-  Eigen::Matrix3Xi triangles(3, static_cast<Eigen::Index>(mesh.triangles().size()));
-  for (std::size_t k = 0; k < mesh.triangles().size(); ++k)
-    for (int c = 0; c < 3; ++c) triangles(c, static_cast<Eigen::Index>(k)) = mesh.triangles()[k][c];
-  return receptor_density * adhesion::vertex_areas(mesh.vertices(), triangles).maxCoeff();
+  return receptor_density * adhesion::vertex_areas(mesh.vertices(), mesh.triangle_matrix()).maxCoeff();
 }
 
 void CtcParameters::validate() const {

@@ -59,7 +59,7 @@ struct CellParameters {
   // and a WLC spring's stiffness grows as 1/(1 - l/l_max)^3. Measured (curved, f = 30,
   // dt = 1e-3): with 10, the ~20 bonds of the first wall contact drove a spring past l_max
   // at t = 3.22, and so did 10 raised to 40 only while a spring was beyond l/l_max = 0.7
-  // (t = 3.24: the stretching is faster than one step); 40 throughout ran to t = 8.
+  // (t = 3.24; not measured whether the spring outran the per-step check or 40 did not suffice); 40 throughout ran to t = 8.
   int substeps = 40;
   double membrane_repulsion = 25.0;    // a between membrane vertices and fluid / wall
   double membrane_friction = 4.5;      // gamma between membrane vertices and fluid

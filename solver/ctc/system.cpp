@@ -48,13 +48,6 @@ geometry::VesselLayout shifted_layout(const CtcParameters& p, Vec3& origin) {
   return layout;
 }
 
-Eigen::Matrix3Xi triangle_matrix(const membrane::TriangleMesh& mesh) {
-  Eigen::Matrix3Xi t(3, static_cast<Eigen::Index>(mesh.triangles().size()));
-  for (std::size_t k = 0; k < mesh.triangles().size(); ++k)
-    for (int c = 0; c < 3; ++c) t(c, static_cast<Eigen::Index>(k)) = mesh.triangles()[k][c];
-  return t;
-}
-
 // Ligands at density n_l over one period of the wall, in box coordinates wrapped along y.
 Eigen::Matrix3Xd wall_ligands(const geometry::Vessel& vessel, const dpd::Box& box, double density,
                               std::uint64_t seed) {
@@ -95,7 +88,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   release_centre_ = Vec3(0.0, p_.cell.release_y, p_.cell.release_height);
   const Vec3 centre = box.wrap(release_centre_ + origin_);
   const membrane::TriangleMesh mesh = membrane::icosphere(p_.cell.mesh_level, 0.5 * p_.cell.diameter, centre);
-  surface_ = MembraneSurface(mesh, 1.0);
+  surface_.update(mesh.vertices(), Eigen::Matrix3Xd::Zero(3, mesh.vertex_count()));
   // Inside the triangulated membrane (not the sphere it approximates), as the bounce-back sees it.
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (particles.type[i] == plasma && surface_.inside(centre + box.minimum_image(particles.position(i) - centre)))
@@ -108,7 +101,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
     adhesion::AdhesionParameters bonds = p_.bonds;
     bonds.dt = p_.fluid.dt;
     bonds.seed = derived_seed(p_.run.seed, 1);
-    receptors_ = adhesion::receptor_sites(mesh.vertices(), triangle_matrix(mesh), bonds.receptor_density,
+    receptors_ = adhesion::receptor_sites(mesh.vertices(), mesh.triangle_matrix(), bonds.receptor_density,
                                           derived_seed(p_.run.seed, 2));
     const Eigen::Matrix3Xd ligands = wall_ligands(vessel(), box, bonds.ligand_density, derived_seed(p_.run.seed, 3));
     bonds_ = std::make_unique<adhesion::AdhesionModel>(bonds, static_cast<int>(receptors_.size()), ligands,
@@ -129,11 +122,16 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
       [this](const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) { bounce_off_membrane(p, out); });
 }
 
+Eigen::Matrix3Xd CtcSystem::vertex_columns(const dpd::Particles& p, const std::vector<std::uint32_t>& index,
+                                           Vec3 (dpd::Particles::*field)(std::size_t) const) const {
+  Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(vertex_ids_.size()));
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) x.col(static_cast<Eigen::Index>(k)) = (p.*field)(index[vertex_ids_[k]]);
+  return x;
+}
+
 Eigen::Matrix3Xd CtcSystem::unwrapped_vertices(const dpd::Particles& p,
                                                const std::vector<std::uint32_t>& index) const {
-  Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(vertex_ids_.size()));
-  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) x.col(static_cast<Eigen::Index>(k)) = p.position(index[vertex_ids_[k]]);
-  return unwrapped(x);
+  return unwrapped(vertex_columns(p, index, &dpd::Particles::position));
 }
 
 Eigen::Matrix3Xd CtcSystem::unwrapped(const Eigen::Matrix3Xd& wrapped) const {
@@ -159,9 +157,7 @@ void CtcSystem::cell_forces(const Eigen::Matrix3Xd& wrapped, Eigen::Matrix3Xd& f
 // tangent plane and bounced back relative to the membrane velocity there.
 void CtcSystem::bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) {
   const std::vector<std::uint32_t> index = p.index_by_id();
-  Eigen::Matrix3Xd v(3, static_cast<Eigen::Index>(vertex_ids_.size()));
-  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) v.col(static_cast<Eigen::Index>(k)) = p.velocity(index[vertex_ids_[k]]);
-  surface_.update(unwrapped_vertices(p, index), v);
+  surface_.update(unwrapped_vertices(p, index), vertex_columns(p, index, &dpd::Particles::velocity));
   const dpd::Box& box = sim_->box();
   const Vec3 c = surface_.centroid();
   const long n = static_cast<long>(p.size());
@@ -199,10 +195,7 @@ Eigen::Matrix3Xd CtcSystem::vertex_positions() const {
 
 Eigen::Matrix3Xd CtcSystem::vertex_velocities() const {
   const auto& p = sim_->particles();
-  const std::vector<std::uint32_t> index = p.index_by_id();
-  Eigen::Matrix3Xd v(3, static_cast<Eigen::Index>(vertex_ids_.size()));
-  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) v.col(static_cast<Eigen::Index>(k)) = p.velocity(index[vertex_ids_[k]]);
-  return v;
+  return vertex_columns(p, p.index_by_id(), &dpd::Particles::velocity);
 }
 
 CellState CtcSystem::cell_state() const {
@@ -220,7 +213,7 @@ std::vector<CtcSystem::Leak> CtcSystem::leaked_particles() const {
   const auto& p = sim_->particles();
   const std::vector<std::uint32_t> index = p.index_by_id();
   MembraneSurface surface = surface_;
-  surface.update(unwrapped_vertices(p, index), vertex_velocities());
+  surface.update(unwrapped_vertices(p, index), vertex_columns(p, index, &dpd::Particles::velocity));
   const dpd::Box& box = sim_->box();
   const Vec3 c = surface.centroid();
   std::vector<Leak> leaks;

@@ -71,6 +71,9 @@ public:
   double transit_length() const { return p_.run.transit_fraction * period(); }
 
 private:
+  // Column k: the position or velocity (field) of vertex k's particle; index from index_by_id.
+  Eigen::Matrix3Xd vertex_columns(const dpd::Particles& p, const std::vector<std::uint32_t>& index,
+                                  Vec3 (dpd::Particles::*field)(std::size_t) const) const;
   Eigen::Matrix3Xd unwrapped_vertices(const dpd::Particles& p, const std::vector<std::uint32_t>& index) const;
   // The membrane's and the bonds' forces on the vertices (sub-cycled: dpd::Simulation::set_fast_forces).
   void cell_forces(const Eigen::Matrix3Xd& wrapped, Eigen::Matrix3Xd& f);

@@ -107,16 +107,17 @@ void Simulation::advance_fast_particles() {
     v += 0.5 * h * im * fast_f_;
   }
   const bool track = std::isfinite(largest_move2_);
+  bool reflected = false;
   for (Eigen::Index k = 0; k < n; ++k) {
     const std::size_t i = fast_index_[k];
     p_.set_velocity(i, v.col(k));
     wx_[i] = v(0, k), wy_[i] = v(1, k), wz_[i] = v(2, k);
-    if (wall_) reflect(i);
+    if (wall_ && reflect(i)) reflected = true;
     if (track)
       largest_move2_ = std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
                                                     .squaredNorm());
   }
-  if (wall_) fast_forces_current_ = false;  // a reflection may have moved one
+  if (reflected) fast_forces_current_ = false;  // the last fast forces are for the unreflected positions
 }
 
 Particles& Simulation::modify_particles() {
@@ -173,10 +174,10 @@ void Simulation::advance_positions() {
   largest_move2_ = track ? largest : INFINITY;
 }
 
-void Simulation::reflect(std::size_t i) {
+bool Simulation::reflect(std::size_t i) {
   const Vec3 r = p_.position(i);
   const double phi = wall_->signed_distance(r);
-  if (phi <= 0.0) return;
+  if (phi <= 0.0) return false;
   // Mirror through the surface along its normal; bounce-back reverses every component.
   const Vec3 n = wall_->outward_normal(r);
   Vec3 mirrored = box_.wrap(r - 2.0 * phi * n);
@@ -188,10 +189,11 @@ void Simulation::reflect(std::size_t i) {
     const Vec3 w_reflected = w - 2.0 * std::max(0.0, w.dot(n)) * n;
     p_.set_velocity(i, v - 2.0 * std::max(0.0, v.dot(n)) * n);
     wx_[i] = w_reflected.x(), wy_[i] = w_reflected.y(), wz_[i] = w_reflected.z();
-    return;
+    return true;
   }
   p_.set_velocity(i, -p_.velocity(i));
   wx_[i] = -wx_[i], wy_[i] = -wy_[i], wz_[i] = -wz_[i];
+  return true;
 }
 
 void Simulation::apply_bounces() {

@@ -85,7 +85,7 @@ private:
   void rebuild_neighbour_list();
   void pair_forces();
   void add_body_forces();
-  void reflect(std::size_t i);
+  bool reflect(std::size_t i);  // true when particle i was in the wall and got reflected
   void apply_bounces();
   void locate_fast_particles();
   void compute_fast_forces();

@@ -3,7 +3,6 @@
 #include "core/checks.hpp"
 
 #include <algorithm>
-#include <sstream>
 #include <stdexcept>
 
 namespace biofsi::geometry {

@@ -66,6 +66,13 @@ void TriangleMesh::build_connectivity() {
   }
 }
 
+Eigen::Matrix3Xi TriangleMesh::triangle_matrix() const {
+  Eigen::Matrix3Xi t(3, static_cast<Eigen::Index>(triangles_.size()));
+  for (std::size_t k = 0; k < triangles_.size(); ++k)
+    for (int c = 0; c < 3; ++c) t(c, static_cast<Eigen::Index>(k)) = triangles_[k][c];
+  return t;
+}
+
 int TriangleMesh::euler_characteristic() const {
   return vertex_count() - static_cast<int>(edges_.size()) + static_cast<int>(triangles_.size());
 }

@@ -27,6 +27,8 @@ public:
 
   const Eigen::Matrix3Xd& vertices() const { return vertices_; }
   const std::vector<Triangle>& triangles() const { return triangles_; }
+  // The triangles as a 3 x T index matrix (adhesion::receptor_sites, vertex_areas).
+  Eigen::Matrix3Xi triangle_matrix() const;
   const std::vector<Edge>& edges() const { return edges_; }
   // One per interior edge (an edge with two triangles).
   const std::vector<Dihedral>& dihedrals() const { return dihedrals_; }
