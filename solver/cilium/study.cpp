@@ -164,7 +164,7 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
                        {}, control.resume ? io::CsvMode::append : io::CsvMode::truncate);
   io::ProgressLine progress("cilium Re=" + std::to_string(physical.reynolds_peak) + " Wo=" + std::to_string(physical.womersley),
                             std::uint64_t(std::ceil(control.max_periods * T)), stderr,
-                            control.progress ? std::nullopt : std::optional<bool>(false));
+                            control.progress ? std::nullopt : std::optional(io::ProgressStyle::off));
   StudyResult result;
   Cycle previous, current;
   long sample = resumed.sample;

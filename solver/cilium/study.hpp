@@ -24,7 +24,7 @@ struct StudyControl {
   int samples_per_period = 100;      // even (the stroke symmetry pairs t and t + T/2)
   int profiles_per_period = 10;
   bool reference = true;             // run the no-cilium channel beside it
-  bool progress = true;              // a progress line on stderr (when a terminal)
+  bool progress = true;              // a progress line on stderr (redrawn on a terminal, a line a minute in a log)
   // Every cycle ends with a checkpoint in out/checkpoint/ (both channels, the
   // cycle count, the last cycle's tip trajectory). resume = true continues
   // from it: series.csv keeps the rows of the checkpointed cycles and the run

@@ -45,6 +45,7 @@ void Simulation::check_types() const {
 
 void Simulation::set_reflecting_boundary(std::shared_ptr<const WallGeometry> geometry) {
   wall_ = std::move(geometry);
+  clearance_.clear();
 }
 
 void Simulation::set_specular_types(const std::vector<int>& types) {
@@ -108,6 +109,7 @@ void Simulation::advance_fast_particles() {
   }
   const bool track = std::isfinite(largest_move2_);
   bool reflected = false;
+  size_wall_clearance();
   for (Eigen::Index k = 0; k < n; ++k) {
     const std::size_t i = fast_index_[k];
     p_.set_velocity(i, v.col(k));
@@ -122,6 +124,7 @@ void Simulation::advance_fast_particles() {
 
 Particles& Simulation::modify_particles() {
   forces_current_ = list_current_ = fast_forces_current_ = false;
+  clearance_.clear();
   fast_stale_ = true;
   return p_;
 }
@@ -154,6 +157,7 @@ void Simulation::advance_positions() {
   const std::size_t n = p_.size();
   wx_.resize(n), wy_.resize(n), wz_.resize(n);
   const bool track = list_current_ && x0_.size() == n;
+  size_wall_clearance();
   double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest) if (use_threads(n))
   for (std::size_t i = 0; i < n; ++i) {
@@ -174,10 +178,20 @@ void Simulation::advance_positions() {
   largest_move2_ = track ? largest : INFINITY;
 }
 
+void Simulation::size_wall_clearance() {
+  if (wall_ && clearance_.size() != p_.size()) clearance_.assign(p_.size(), WallClearance{});
+}
+
 bool Simulation::reflect(std::size_t i) {
   const Vec3 r = p_.position(i);
+  WallClearance& clear = clearance_[i];
+  if (box_.minimum_image(r - clear.at).squaredNorm() < clear.distance * clear.distance) return false;
   const double phi = wall_->signed_distance(r);
-  if (phi <= 0.0) return false;
+  if (phi <= 0.0) {
+    clear = {r, -phi};
+    return false;
+  }
+  clear.distance = 0.0;
   // Mirror through the surface along its normal; bounce-back reverses every component.
   const Vec3 n = wall_->outward_normal(r);
   Vec3 mirrored = box_.wrap(r - 2.0 * phi * n);
@@ -249,6 +263,7 @@ void Simulation::rebuild_neighbour_list() {
     // so the physics does not depend on the order.
     const std::vector<std::uint32_t> order = cells_.sorted();
     p_.permute(order);
+    clearance_.clear();
     locate_fast_particles();
     for (auto* w : {&wx_, &wy_, &wz_})
       if (w->size() == order.size()) apply_permutation(*w, order);

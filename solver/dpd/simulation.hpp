@@ -86,6 +86,7 @@ private:
   void pair_forces();
   void add_body_forces();
   bool reflect(std::size_t i);  // true when particle i was in the wall and got reflected
+  void size_wall_clearance();
   void apply_bounces();
   void locate_fast_particles();
   void compute_fast_forces();
@@ -115,6 +116,14 @@ private:
   std::vector<Bounce> bounces_;
   std::shared_ptr<const WallGeometry> wall_;
   std::vector<std::uint8_t> specular_;  // [type]: 1 = specular reflection
+  // Where each particle last had its wall distance evaluated, and that distance (0: unknown).
+  // signed_distance is 1-Lipschitz (a distance), so a particle still closer than this to that
+  // point is in the fluid without evaluating it again: most steps skip the geometry.
+  struct WallClearance {
+    Vec3 at = Vec3::Zero();
+    double distance = 0.0;
+  };
+  std::vector<WallClearance> clearance_;  // [index]; cleared when particles are reordered
   long step_ = 0;
   long builds_ = 0;
   bool forces_current_ = false;

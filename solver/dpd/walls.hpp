@@ -19,6 +19,8 @@ namespace biofsi::dpd {
 class WallGeometry {
 public:
   virtual ~WallGeometry() = default;
+  // Must be 1-Lipschitz, |phi(x) - phi(y)| <= |x - y| (true of an exact signed distance):
+  // Simulation skips evaluating it for a particle that cannot have reached the wall.
   virtual double signed_distance(const Vec3& x) const = 0;
   // Unit vector along grad phi (out of the fluid). Default: central differences of phi.
   virtual Vec3 outward_normal(const Vec3& x) const;

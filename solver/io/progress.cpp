@@ -19,32 +19,38 @@ std::string clock_text(double seconds) {
   return buffer;
 }
 
+ProgressStyle default_style(std::FILE* stream) {
+  if (stream == nullptr) return ProgressStyle::off;
+  return isatty(fileno(stream)) ? ProgressStyle::redraw : ProgressStyle::log_lines;
+}
+
 }  // namespace
 
 ProgressLine::ProgressLine(std::string label, std::uint64_t total_steps, std::FILE* stream,
-                           std::optional<bool> enabled)
+                           std::optional<ProgressStyle> style, double log_interval_s)
     : label_(std::move(label)),
       total_(total_steps),
       stream_(stream),
-      enabled_(enabled.value_or(stream != nullptr && isatty(fileno(stream)))),
+      style_(stream ? style.value_or(default_style(stream)) : ProgressStyle::off),
+      interval_s_(style_ == ProgressStyle::log_lines ? log_interval_s : redraw_interval_s),
       start_time_(now_seconds()),
       last_draw_(start_time_) {}
 
 ProgressLine::~ProgressLine() { finish(); }
 
 void ProgressLine::update(std::uint64_t step) {
-  if (!enabled_ || finished_) return;
+  if (style_ == ProgressStyle::off || finished_) return;
   if (!first_step_) first_step_ = step, start_time_ = now_seconds();
   step_ = step;
   const double now = now_seconds();
-  if (now - last_draw_ >= redraw_interval_s) draw(now);
+  if (now - last_draw_ >= interval_s_) draw(now);
 }
 
 void ProgressLine::finish() {
-  if (!enabled_ || finished_) return;
+  if (style_ == ProgressStyle::off || finished_) return;
   finished_ = true;
   draw(now_seconds());
-  std::fputc('\n', stream_);
+  if (style_ == ProgressStyle::redraw) std::fputc('\n', stream_);
   std::fflush(stream_);
 }
 
@@ -60,6 +66,11 @@ void ProgressLine::draw(double now) {
                                    label_.c_str(), percent, static_cast<unsigned long long>(step_),
                                    static_cast<unsigned long long>(total_), rate, eta.c_str());
   const std::size_t shown = std::min<std::size_t>(std::max(length, 0), sizeof line - 1);
+  if (style_ == ProgressStyle::log_lines) {
+    std::fprintf(stream_, "%s\n", line);
+    std::fflush(stream_);
+    return;
+  }
   // Blanks over the rest of a longer previous line.
   std::fprintf(stream_, "\r%s%*s", line, static_cast<int>(last_length_ > shown ? last_length_ - shown : 0), "");
   std::fflush(stream_);

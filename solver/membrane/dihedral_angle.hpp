@@ -13,7 +13,9 @@
 //   dtheta/db = -(1 + b1.b2/|b2|^2) dtheta/da + (b3.b2/|b2|^2) dtheta/dd,
 //   dtheta/dc = (b1.b2/|b2|^2) dtheta/da - (1 + b3.b2/|b2|^2) dtheta/dd,
 // which sums to zero (translation) and has no 1/sin(theta) singularity. It diverges only for
-// a degenerate (zero-area) triangle.
+// a degenerate (zero-area) triangle. The two atan2 components have the norm |m| |n|
+// (Lagrange: |m x n| = |b2| |b1.n|), so cos(theta) and sin(theta) come without
+// trigonometry: the bending force needs only them (DihedralBending).
 #include <array>
 
 #include <Eigen/Core>
@@ -22,7 +24,7 @@
 namespace biofsi::membrane {
 
 struct DihedralAngle {
-  double theta;
+  double cos_theta, sin_theta;  // (1, 0) for a degenerate pair
   std::array<Eigen::Vector3d, 4> gradient;  // dtheta/da, /db, /dc, /dd
 };
 

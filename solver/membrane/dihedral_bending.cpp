@@ -17,10 +17,14 @@ DihedralBending::DihedralBending(const TriangleMesh& mesh, double k_b, double un
   if (dihedrals_.empty())
     throw std::invalid_argument("DihedralBending: the mesh has no pair of adjacent triangles");
   const auto& x = mesh.vertices();
-  for (const auto& [a, b, c, d] : dihedrals_)
-    theta0_.push_back(std::isnan(uniform_theta0)
-                          ? dihedral_angle(x.col(a), x.col(b), x.col(c), x.col(d))
-                          : uniform_theta0);
+  for (const auto& [a, b, c, d] : dihedrals_) {
+    // From the mesh: cos and sin as add_forces computes them, so the reference state's
+    // energy is round-off (1 - cos^2 - sin^2), not the atan2/cos round trip's.
+    const DihedralAngle angle = dihedral_angle_with_gradient(x.col(a), x.col(b), x.col(c), x.col(d));
+    const bool uniform = !std::isnan(uniform_theta0);
+    cos_theta0_.push_back(uniform ? std::cos(uniform_theta0) : angle.cos_theta);
+    sin_theta0_.push_back(uniform ? std::sin(uniform_theta0) : angle.sin_theta);
+  }
 }
 
 double DihedralBending::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const {
@@ -30,9 +34,11 @@ double DihedralBending::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& 
     const Dihedral& h = dihedrals_[k];
     const DihedralAngle angle =
         dihedral_angle_with_gradient(x.col(h.a), x.col(h.b), x.col(h.c), x.col(h.d));
-    const double delta = angle.theta - theta0_[k];
-    energy += k_b_ * (1.0 - std::cos(delta));
-    const double dE_dtheta = k_b_ * std::sin(delta);
+    // cos and sin of theta - theta0 by the angle-difference identities (no trigonometry).
+    const double cos_delta = angle.cos_theta * cos_theta0_[k] + angle.sin_theta * sin_theta0_[k];
+    const double sin_delta = angle.sin_theta * cos_theta0_[k] - angle.cos_theta * sin_theta0_[k];
+    energy += k_b_ * (1.0 - cos_delta);
+    const double dE_dtheta = k_b_ * sin_delta;
     const int vertex[4] = {h.a, h.b, h.c, h.d};
     for (int v = 0; v < 4; ++v) forces.col(vertex[v]) -= dE_dtheta * angle.gradient[v];
   }

@@ -31,13 +31,13 @@ public:
   std::string name() const override { return "dihedral bending (eq. 86)"; }
   double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const override;
 
-  double spontaneous_angle(int dihedral) const { return theta0_[dihedral]; }
+  double spontaneous_angle(int dihedral) const { return std::atan2(sin_theta0_[dihedral], cos_theta0_[dihedral]); }
   double stiffness() const { return k_b_; }
 
 private:
   int vertex_count_;
   std::vector<Dihedral> dihedrals_;
-  std::vector<double> theta0_;
+  std::vector<double> cos_theta0_, sin_theta0_;  // of each pair's theta0
   double k_b_;
 };
 

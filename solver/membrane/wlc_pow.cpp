@@ -18,6 +18,10 @@ void require(bool ok, const std::string& what) {
 // The bracket of the WLC force, [1/(4(1-x)^2) - 1/4 + x].
 double wlc_bracket(double x) { return 0.25 / ((1.0 - x) * (1.0 - x)) - 0.25 + x; }
 
+// l^-m; the usual POW exponent m = 2 (Fedosov 2010) without pow(), which costs ~10% of a
+// membrane force evaluation that runs cell.substeps times per DPD step.
+double inverse_power(double l, double m) { return m == 2.0 ? 1.0 / (l * l) : std::pow(l, -m); }
+
 void check_extension(double l, double l_max) {
   if (!(l < l_max))
     throw std::domain_error("WLC spring: length " + std::to_string(l) + " reached l_max = " +
@@ -41,7 +45,7 @@ void WlcPowParameters::validate() const {
 double wlc_pow_tension(double l, double l_max, double persistence, double k_p, double m,
                        double kBT) {
   check_extension(l, l_max);
-  return kBT / persistence * wlc_bracket(l / l_max) - k_p / std::pow(l, m);
+  return kBT / persistence * wlc_bracket(l / l_max) - k_p * inverse_power(l, m);
 }
 
 double wlc_pow_energy(double l, double l_max, double persistence, double k_p, double m,
@@ -49,7 +53,7 @@ double wlc_pow_energy(double l, double l_max, double persistence, double k_p, do
   check_extension(l, l_max);
   const double x = l / l_max;
   const double wlc = kBT * l_max / (4.0 * persistence) * (3.0 * x * x - 2.0 * x * x * x) / (1.0 - x);
-  return wlc + k_p / ((m - 1.0) * std::pow(l, m - 1.0));
+  return wlc + k_p * l * inverse_power(l, m) / (m - 1.0);
 }
 
 double stress_free_power_coefficient(double l0, double x0, double persistence, double m,

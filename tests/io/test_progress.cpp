@@ -1,5 +1,5 @@
-// The progress line: silent unless the stream is a terminal, redrawn at most
-// every 0.5 s, ended with a newline.
+// The progress line: redrawn at most every 0.5 s on a terminal and ended with a newline,
+// whole lines at the log interval in a file, silent when off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,15 +20,38 @@ std::string contents(std::FILE* f) {
   return s;
 }
 
-TEST(ProgressLine, SilentWhenTheStreamIsNotATerminal) {
+TEST(ProgressLine, SilentWithoutAStreamOrWhenOff) {
+  ProgressLine none("run", 100, nullptr);
+  EXPECT_EQ(none.style(), ProgressStyle::off);
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
   {
-    ProgressLine progress("run", 100, f);
-    EXPECT_FALSE(progress.enabled());
+    ProgressLine progress("run", 100, f, ProgressStyle::off);
     for (std::uint64_t s = 0; s <= 100; ++s) progress.update(s);
   }
   EXPECT_EQ(contents(f), "");
+  std::fclose(f);
+}
+
+TEST(ProgressLine, WholeLinesAtTheLogIntervalWhenTheStreamIsAFile) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    ProgressLine progress("case", 100, f, std::nullopt, 0.2);
+    EXPECT_EQ(progress.style(), ProgressStyle::log_lines);  // a file is not a terminal
+    progress.update(0);
+    progress.update(10);  // well under 0.2 s: nothing yet
+    EXPECT_EQ(contents(f), "");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    progress.update(50);
+    progress.update(51);  // too soon after the last line
+    progress.update(100);
+  }  // the destructor writes the final line
+  const std::string all = contents(f);
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\r'), 0) << all;
+  EXPECT_EQ(std::count(all.begin(), all.end(), '\n'), 2) << all;
+  EXPECT_NE(all.find("case  50.0%  50/100 steps"), std::string::npos) << all;
+  EXPECT_NE(all.find("case 100.0%  100/100 steps"), std::string::npos) << all;
   std::fclose(f);
 }
 
@@ -36,7 +59,7 @@ TEST(ProgressLine, RedrawsAtMostEveryHalfSecondAndEndsTheLine) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
   {
-    ProgressLine progress("channel", 1000, f, true);
+    ProgressLine progress("channel", 1000, f, ProgressStyle::redraw);
     for (std::uint64_t s = 0; s < 500; ++s) progress.update(s);  // well under 0.5 s: no drawing yet
     EXPECT_EQ(contents(f), "");
     std::this_thread::sleep_for(std::chrono::milliseconds(600));

@@ -20,8 +20,10 @@ TEST(DihedralBending, SphereEnergyMatchesSmallAngleTheory) {
     const DihedralBending flat_reference(sphere, k_b, 0.0);
     // The icosphere's triangles are not all equilateral: 3.5% above the ideal value.
     EXPECT_NEAR(flat_reference.energy(sphere.vertices()) / theory, 1.0, 0.05) << level;
-    // Its reference is stress-free with theta0 per pair, not with theta0 = 0.
-    EXPECT_EQ(DihedralBending(sphere, k_b).energy(sphere.vertices()), 0.0);
+    // Its reference is stress-free with theta0 per pair, not with theta0 = 0: the energy is
+    // round-off, k_b (1 - cos^2 - sin^2) of a few ulp per pair.
+    const double pairs = static_cast<double>(sphere.dihedrals().size());
+    EXPECT_NEAR(DihedralBending(sphere, k_b).energy(sphere.vertices()), 0.0, 1e-15 * k_b * pairs) << level;
   }
 }
 

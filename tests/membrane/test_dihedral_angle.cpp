@@ -50,7 +50,9 @@ TEST(DihedralAngle, GradientMatchesCentralDifferences) {
     std::array<Vector3d*, 4> p{&h.a, &h.b, &h.c, &h.d};
     for (Vector3d* v : p) *v += Vector3d(u(rng), u(rng), u(rng));
     const DihedralAngle angle = dihedral_angle_with_gradient(h.a, h.b, h.c, h.d);
-    EXPECT_NEAR(angle.theta, dihedral_angle(h.a, h.b, h.c, h.d), 1e-15);
+    const double theta = dihedral_angle(h.a, h.b, h.c, h.d);
+    EXPECT_NEAR(angle.cos_theta, std::cos(theta), 1e-15);
+    EXPECT_NEAR(angle.sin_theta, std::sin(theta), 1e-15);
     const double step = 1e-6;
     for (int k = 0; k < 4; ++k)
       for (int axis = 0; axis < 3; ++axis) {
