@@ -23,13 +23,6 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 include(solver/cmake/Dependencies.cmake)
 
-# Compile-time facts a run records in its directory (git revision, build type).
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE BIOFSI_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT BIOFSI_GIT_REVISION)
-  set(BIOFSI_GIT_REVISION "unknown")
-endif()
-
 enable_testing()
 add_subdirectory(solver)
 add_subdirectory(tests)

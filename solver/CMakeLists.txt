@@ -34,8 +34,14 @@ biofsi_area(ctc DEPENDS biofsi_core biofsi_adhesion biofsi_geometry biofsi_io)
 # The command line program: biofsi run|describe SCENE.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(app_sources)
-  add_executable(biofsi ${app_sources})
+  # The git revision is looked up at every build (a run records it), the build type at configure.
+  set(revision_source ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp)
+  add_custom_target(biofsi_git_revision
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${revision_source}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GitRevision.cmake
+    BYPRODUCTS ${revision_source} COMMENT "git revision")
+  add_executable(biofsi ${app_sources} ${revision_source})
+  add_dependencies(biofsi biofsi_git_revision)
   target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_io biofsi_units biofsi_ibm biofsi_cilium biofsi_ctc)
-  target_compile_definitions(biofsi PRIVATE BIOFSI_GIT_REVISION="${BIOFSI_GIT_REVISION}"
-                                            BIOFSI_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  target_compile_definitions(biofsi PRIVATE BIOFSI_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 endif()

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cilium_scene.hpp"
+#include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "app/study_run.hpp"
 #include <filesystem>
@@ -39,7 +40,7 @@ int cilium_command(const CommandLine& cl) {
   std::fflush(stdout);
   io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume)
                                    : io::RunDirectory::create(cl.results, scene,
-                                                              {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+                                                              {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());

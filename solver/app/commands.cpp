@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "app/build_info.hpp"
 
 #include <iostream>
 
@@ -46,7 +47,7 @@ int dispatch(const CommandLine& cl) {
     case Command::ctc_describe: return ctc_describe_command(cl);
     case Command::ctc_keys: return ctc_keys_command();
     case Command::version:
-      std::cout << "biofsi " << BIOFSI_GIT_REVISION << " (" << BIOFSI_BUILD_TYPE << ")\n";
+      std::cout << "biofsi " << git_revision() << " (" << BIOFSI_BUILD_TYPE << ")\n";
       return exit_code::done;
     case Command::help: std::cout << usage_text(); return exit_code::done;
   }

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/build_info.hpp"
 #include "app/ctc_scene.hpp"
 #include "app/study_run.hpp"
 #include "ctc/transit.hpp"
@@ -19,7 +20,7 @@ int ctc_command(const CommandLine& cl) {
               static_cast<unsigned long>(p.run.seed), p.run.max_time / p.fluid.dt);
   std::fflush(stdout);
   io::RunDirectory run =
-      io::RunDirectory::create(cl.results, scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+      io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const ctc::TransitSummary r = ctc::run_transit(p, run.root());

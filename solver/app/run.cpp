@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/build_info.hpp"
 #include "app/fluid_case.hpp"
 #include "app/fluid_scene.hpp"
 #include "app/run_outputs.hpp"
@@ -28,7 +29,7 @@ io::RunDirectory create_run_directory(const CommandLine& cl, const io::Scene& sc
     throw UsageError("--run-id " + *cl.run_id + ": the run folder " + (cl.results / scene.name() / *cl.run_id).string() +
                      " exists already (choose another id or remove it)");
   try {
-    return io::RunDirectory::create(cl.results, scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+    return io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--run-id: ") + e.what());
   }

@@ -1,7 +1,7 @@
 #pragma once
 // The folder a run writes everything into: results/<scene>/<run-id>/.
 //
-//   auto run = RunDirectory::create("results", scene, {BIOFSI_GIT_REVISION, BIOFSI_BUILD_TYPE});
+//   auto run = RunDirectory::create("results", scene, {app::git_revision(), BIOFSI_BUILD_TYPE});
 //   CsvWriter probes(run.path("probes.csv"), {...});
 //   run.commit();                                  // from here on the folder is kept
 //   ...
@@ -24,7 +24,7 @@ namespace biofsi::io {
 
 // Facts about the build and machine that run.json records. The git revision
 // and build type are compile-time facts of the program (the app target defines
-// BIOFSI_GIT_REVISION and BIOFSI_BUILD_TYPE), so the caller passes them.
+// app::git_revision() and BIOFSI_BUILD_TYPE), so the caller passes them.
 struct RunInfo {
   std::string git_revision = "unknown";
   std::string build_type = "unknown";
