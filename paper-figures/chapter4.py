@@ -405,6 +405,8 @@ def baseline_figures(case, out):
                             field="mean_wss_magnitude_Pa")
         fig.colorbar(image, ax=ax, label="mean |WSS| [Pa]")
         cc.save(fig, out, "fig4_10_mean_wss_map")
+    cc.flow_grid([case], [case.name], "Q", out, "fig4_7_flow_fields",
+                 f"cf. Fig. 4.7-4.9 ({case.name}): streamlines (u_x, u_z) and Q on the x-z plane through the base")
 
 
 def stretch_state_figure(case, out, name, title):

@@ -145,6 +145,10 @@ def figures(members, ns, out):
     cc.family_figure(members, labels, [("tip_deflection_over_L", "tip deflection / L", True, "(a) tip deflection"),
                                        ("tip_angular_speed_rad_per_T", "TAS [rad / T]", False, "(b) tip angular speed")],
                      out, "fig5_3_tip_deflection_tas_n", "Fig. 5.3: tip deflection (a) and TAS (b) for various n")
+    cc.flow_grid(members, labels, "Q", out, "fig5_5_flow_patterns_n",
+                 "cf. Fig. 5.5: streamlines (u_x, u_z) and Q through the cilium's base for various n")
+    cc.flow_grid(members, labels, "u", out, "fig5_6_u_contours_n",
+                 "cf. Fig. 5.6: u_x scaled by its largest magnitude in each snapshot, for various n")
     cc.family_figure(members, labels, [("max_curvature_L", "max curvature kappa L", False, "(a) maximal curvature"),
                                        ("mts_location_over_L", "MTS location / L", False, "(b) MTS location")],
                      out, "fig5_4_curvature_mts_n", "Fig. 5.4: maximal curvature (a) and MTS location (b) for various n")

@@ -763,3 +763,56 @@ def scalar_axes(ax, x, y, xlabel, ylabel, label="reproduced (this work)"):
     ax.plot(x, y, "o-", label=label)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
+
+
+def flow_slices(case):
+    """The recorded cycle's flow snapshots (fields/flow_<j>.vti and cilium_<j>.vtp, written by
+    the study) cut on the x-z plane through the cilium's base (y = ny/2):
+    [{'phase', 'u' (nz, nx, 3), 'q' (nz, nx), 'cilium' (points, 3)}], [] without them."""
+    import glob
+
+    files = glob.glob(os.path.join(case.folder, "fields", "flow_*.vti"))
+    files.sort(key=lambda f: int(f.rsplit("_", 1)[1].split(".")[0]))
+    slices = []
+    for j, path in enumerate(files):
+        field = figure_io.read_vtk(path)
+        nx, ny, nz = (field["extent"][2 * a + 1] + 1 for a in range(3))
+        cilium = figure_io.read_vtk(path.replace("flow_", "cilium_").replace(".vti", ".vtp"))["Points"]
+        slices.append({"phase": j / len(files), "u": field["velocity"].reshape(nz, ny, nx, 3)[:, ny // 2],
+                       "q": field["Q"].reshape(nz, ny, nx)[:, ny // 2], "cilium": cilium})
+    return slices
+
+
+def flow_grid(members, labels, background, out, name, title):
+    """One row per case, one column per recorded phase: streamlines of (u_x, u_z) over
+    `background` ('Q': the Q-criterion on one colour scale for the whole figure; 'u': u_x
+    scaled by its largest magnitude in that snapshot, as the thesis's Fig. 5.6), and the
+    cilium. Draws nothing when no case has snapshots."""
+    rows = [(m, lab, flow_slices(m)) for m, lab in zip(members, labels)]
+    rows = [r for r in rows if r[2]]
+    if not rows:
+        return
+    columns = max(len(r[2]) for r in rows)
+    limit = max(np.abs(s["q"]).max() for r in rows for s in r[2]) if background == "Q" else 1.0
+    fig, axes = plt.subplots(len(rows), columns, figsize=(3.0 * columns, 2.9 * len(rows)), squeeze=False)
+    for axes_row, (_, lab, slices) in zip(axes, rows):
+        for ax, s in zip(axes_row, slices):
+            nz, nx = s["q"].shape
+            if background == "Q":
+                values, cmap, low = s["q"], "RdBu_r", -limit
+            else:
+                values, cmap, low = s["u"][:, :, 0] / (np.abs(s["u"][:, :, 0]).max() or 1.0), "viridis", -1.0
+            image = ax.imshow(values, origin="lower", cmap=cmap, vmin=low, vmax=limit, extent=(0, nx - 1, 0, nz - 1))
+            ax.streamplot(np.arange(nx), np.arange(nz), s["u"][:, :, 0], s["u"][:, :, 2], color="k",
+                          linewidth=0.5, density=0.8, arrowsize=0.6)
+            ax.plot(s["cilium"][:, 0], s["cilium"][:, 2], "g", lw=2.5)
+            ax.set_xlim(0, nx - 1)
+            ax.set_title(f"{lab}, t/T = {s['phase']:g}", fontsize=8)
+            ax.set_aspect("equal")
+        axes_row[0].set_ylabel("z [cells]")
+    for ax in axes[-1]:
+        ax.set_xlabel("x [cells]")
+    label = "Q [1/step^2] (red: rotation dominates)" if background == "Q" else "u_x / max |u_x|"
+    fig.colorbar(image, ax=axes.ravel().tolist(), label=label, shrink=0.8)
+    fig.suptitle(title, fontsize=10)
+    save(fig, out, name)

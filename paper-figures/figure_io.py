@@ -48,3 +48,39 @@ def _number_or_text(value):
         return float(value)
     except ValueError:
         return value
+
+
+def read_vtk(path):
+    """A biofsi VTK XML file (.vti or .vtp, appended raw binary with UInt64 headers, or ASCII;
+    solver/io/vtk.hpp) as {array name: numpy array of shape (points, components)}, plus
+    'extent' (the WholeExtent of a .vti). A repeated name (a .vtp's connectivity) keeps the
+    first."""
+    import re
+
+    import numpy as np
+
+    with open(path, "rb") as f:
+        blob = f.read()
+    marker = blob.find(b"<AppendedData")
+    header = blob[: marker if marker >= 0 else len(blob)].decode()
+    if 'byte_order="LittleEndian"' not in header:
+        raise ValueError(f"{path}: only little-endian files are read")
+    data_start = blob.find(b"_", marker) + 1 if marker >= 0 else -1
+    types = {"Float64": np.float64, "Float32": np.float32, "Int64": np.int64}
+    arrays = {}
+    for m in re.finditer(r"<DataArray([^>]*?)(/?)>", header):
+        attributes = dict(re.findall(r'(\w+)="([^"]*)"', m.group(1)))
+        name, kind = attributes["Name"], types[attributes["type"]]
+        components = int(attributes.get("NumberOfComponents", "1"))
+        if attributes.get("format") == "appended":
+            at = data_start + int(attributes["offset"])
+            size = int(np.frombuffer(blob, np.uint64, 1, at)[0])
+            values = np.frombuffer(blob, kind, size // np.dtype(kind).itemsize, at + 8)
+        else:
+            text = header[m.end(): header.find("</DataArray>", m.end())]
+            values = np.array(text.split(), dtype=kind)
+        arrays.setdefault(name, values.reshape(-1, components))
+    extent = re.search(r'WholeExtent="([^"]*)"', header)
+    if extent:
+        arrays["extent"] = [int(v) for v in extent.group(1).split()]
+    return arrays

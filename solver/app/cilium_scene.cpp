@@ -47,6 +47,8 @@ io::SceneSchema make_schema() {
             Range::positive())
       .integer("run.samples_per_period", 100, "", "samples per cycle (even)", Range::between(8, 100000))
       .integer("run.profiles_per_period", 10, "", "cilium snapshots in the recorded cycle", Range::between(1, 100000))
+      .integer("run.fields_per_period", 4, "", "VTK flow fields (velocity, vorticity, Q) in the recorded cycle; divides samples_per_period",
+               Range::between(0, 100000))
       .flag("run.reference", true, "also run the channel without the cilium (WSS/OSI reference)");
   return s;
 }
@@ -91,6 +93,7 @@ CiliumCase build_cilium_case(const io::Scene& s) {
   k.periodic_tolerance = s.real("run.periodic_tolerance");
   k.samples_per_period = int(s.integer("run.samples_per_period"));
   k.profiles_per_period = int(s.integer("run.profiles_per_period"));
+  k.fields_per_period = int(s.integer("run.fields_per_period"));
   k.reference = s.flag("run.reference");
   // The set-up checks (whole cells, rho_d > 0, ...) name the parameter; say the file too.
   try {

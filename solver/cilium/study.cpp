@@ -11,6 +11,7 @@
 
 #include "analysis/wall_shear.hpp"
 #include "cilium/channel.hpp"
+#include "cilium/field_snapshots.hpp"
 #include "cilium/measures.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
@@ -130,6 +131,9 @@ void StudyControl::validate() const {
     fail("samples_per_period = " + std::to_string(samples_per_period) + " must be even and >= 8");
   if (profiles_per_period < 1 || profiles_per_period > samples_per_period)
     fail("profiles_per_period must be in [1, samples_per_period]");
+  if (fields_per_period < 0 || (fields_per_period > 0 && samples_per_period % fields_per_period != 0))
+    fail("fields_per_period = " + std::to_string(fields_per_period) + " must be 0 or divide samples_per_period = " +
+         std::to_string(samples_per_period));
 }
 
 StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution,
@@ -169,8 +173,10 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   Cycle previous, current;
   long sample = resumed.sample;
   std::vector<double> previous_deflection = resumed.deflection;  // of the last whole cycle
+  FieldSnapshots fields(out / "fields", control.fields_per_period, S);
   for (int cycle = resumed.periods; cycle < control.max_periods; ++cycle) {
     current = Cycle{};
+    fields.start_cycle();
     for (int k = 0; k < S; ++k) {
       ++sample;
       const long target = std::lround(double(sample) * T / S);
@@ -194,6 +200,8 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
       current.wss.push_back(wss);
       current.wss_ref.push_back(wss_ref);
       current.osi.add(wss_field, T / S);
+      // t/T = k/S, up to the round-off of the step count (the drive's phase, not the sample's).
+      fields.sample(k, double(k) / S, channel.fluid(), channel.filament().positions());
       if (k % std::max(1, S / control.profiles_per_period) == 0) {
         current.profile_times.push_back(t);
         current.profiles.push_back(channel.filament().positions());

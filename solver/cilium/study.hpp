@@ -9,6 +9,8 @@
 //   profiles.csv  cilium snapshots of the recorded cycle (Fig. 4.2, 4.3)
 //   osi.csv       OSI (eq. 105) and mean WSS on the bottom wall over it (Fig. 4.12)
 //   summary.csv   value,quantity: ranges, means, phase lags, WSS decrease, ...
+//   fields/       flow (velocity, vorticity, Q) and cilium VTK snapshots of the recorded
+//                 cycle at fields_per_period phases (Fig. 4.7-4.9; cilium/field_snapshots.hpp)
 //   checkpoint/   the state after the last whole cycle (see StudyControl::resume)
 #include <filesystem>
 #include <map>
@@ -23,6 +25,7 @@ struct StudyControl {
   double periodic_tolerance = 0.01;  // of the tip-deflection amplitude
   int samples_per_period = 100;      // even (the stroke symmetry pairs t and t + T/2)
   int profiles_per_period = 10;
+  int fields_per_period = 4;         // VTK flow snapshots per cycle (0: none); divides samples_per_period
   bool reference = true;             // run the no-cilium channel beside it
   bool progress = true;              // a progress line on stderr (redrawn on a terminal, a line a minute in a log)
   // Every cycle ends with a checkpoint in out/checkpoint/ (both channels, the

@@ -76,6 +76,8 @@ group_cilium() {
   local c="$scenes/cilium"
   expect_bad cilium_unknown_key "unknown key 'cilium.bendng' (did you mean 'cilium.bending'?)" cilium "$c/unknown_key.ini"
   expect_bad cilium_fractional_width "W_d = 9.6 cells is not a whole number" cilium "$c/fractional_width.ini"
+  expect_bad cilium_fields_per_period "fields_per_period = 3 must be 0 or divide samples_per_period = 20" \
+    cilium "$c/smoke.ini" --set run.fields_per_period=3
   local results="$work/cilium"
   if ! "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id smoke >"$work/out" 2>"$work/err"; then
     fail "cilium smoke: exit $? ($(tail -c 300 "$work/err"))"; return
@@ -89,6 +91,12 @@ group_cilium() {
   # The drive moved the cilium downstream and back (eq. 102: a sine): both signs seen.
   awk -F, 'NR > 1 { if ($4 > 1e-3) p = 1; if ($4 < -1e-3) n = 1 } END { exit !(p && n) }' "$dir/series.csv" \
     || { fail "cilium smoke: the tip did not swing both ways"; return; }
+  # Flow snapshots of the recorded cycle (run.fields_per_period = 4): velocity, vorticity, Q.
+  for j in 0 1 2 3; do
+    grep -q 'Name="Q"' "$dir/fields/flow_$j.vti" && [[ -s "$dir/fields/cilium_$j.vtp" ]] \
+      || { fail "cilium smoke: fields/flow_$j.vti (with Q) or cilium_$j.vtp missing"; return; }
+  done
+  [[ $(grep -c '<DataSet' "$dir/fields/flow.pvd") -eq 4 ]] || { fail "cilium smoke: fields/flow.pvd does not list 4 phases"; return; }
   pass "cilium smoke"
   # Resume: 2 cycles in one go against 1 cycle then --resume to 2: the same series, bit for bit.
   local never="--set run.periodic_tolerance=1e-300 --set run.min_periods=1"
