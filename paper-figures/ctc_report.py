@@ -1,0 +1,179 @@
+"""Chapter 6 (paper-figures/chapter6.py): the markdown report (reproductions/chapter6/REPORT.md)."""
+import os
+
+
+from ctc_runs import (PARAMETERS_HPP, ROOT, SWEEP_CONF, VESSEL_HPP, failed_runs, profile_seeds)
+from ctc_compare import AGREES, DIFFERS, RULES, fmt
+
+# ----------------------------------------------------------------------------------------------
+# The report
+
+
+def comment_lines(path, start, stop, prefix):
+    """The comment text of `path` from the line containing `start` up to the one containing `stop`,
+    comment prefix removed (None if the file or the markers are missing)."""
+    if not os.path.isfile(path):
+        return None
+    lines, inside = [], False
+    for line in open(path):
+        inside = inside or start in line
+        if inside and stop in line and lines:
+            break
+        if inside:
+            if not line.lstrip().startswith(prefix):
+                break
+            lines.append(line.lstrip()[len(prefix):].rstrip())
+    return lines or None
+
+
+def as_markdown(lines):
+    """Comment lines with ' * ' bullets as a markdown list; other lines as paragraphs."""
+    out = []
+    for line in lines:
+        text = line.strip()
+        if text.startswith("* "):
+            out.append("* " + text[2:])
+        elif out and out[-1].startswith("* ") and line.startswith("    "):
+            out[-1] += " " + text
+        else:
+            out.append(("" if not out or not out[-1].startswith("* ") else "\n") + text)
+    return "\n".join(out)
+
+
+def choices_section():
+    parts = ["## Choices where the thesis is silent", ""]
+    choices = comment_lines(PARAMETERS_HPP, "Choices where the thesis is silent", "#include", "//")
+    parts.append(as_markdown(choices) if choices else "See the header comment of solver/ctc/parameters.hpp.")
+    quick = comment_lines(SWEEP_CONF, "quick ", "thesis ", "#")
+    note = " ".join(line.strip() for line in quick).removeprefix("quick").strip() if quick else "see the file."
+    parts += ["", f"Time step of the quick profile (reproductions/chapter6/sweep.conf): {note}"]
+    vessel = comment_lines(VESSEL_HPP, "Our choice of the curved centreline", "signed_distance =", "//")
+    parts += ["", "The centreline (solver/geometry/vessel.hpp; Fig. 6.1 is missing from the thesis):", "",
+              as_markdown(vessel) if vessel else "See the header comment of solver/geometry/vessel.hpp."]
+    return parts
+
+
+def runs_section(groups, expected_seeds, failed):
+    parts = ["## Runs found", "",
+             "| case | seed | finished | transit time | steps | particles | wall s | dt | f | K_b | vessel |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for case, runs in groups.items():
+        for r in runs:
+            state = ("yes" if r.finished else "no (run.max_time reached)") if r.ended else "no summary.csv (not ended)"
+            parts.append(f"| {case} | {r.seed} | {state} | {fmt(r.value('transit_time'))} | {fmt(r.value('steps'))} | "
+                         f"{fmt(r.value('particles'))} | {fmt(r.value('seconds'))} | {r.scene.get('fluid.dt', '?')} | "
+                         f"{r.scene.get('flow.force_density', '?')} | {r.scene.get('cell.bending', '?')} | "
+                         f"{r.scene.get('vessel.kind', '?')} |")
+    if not any(groups.values()):
+        parts.append("| (none) | | | | | | | | | | |")
+    missing = [f"{c}_s{s}" for c in groups for s in expected_seeds if s not in {r.seed for r in groups[c]}]
+    parts.append("")
+    if missing:
+        parts.append(f"Not (yet) there: {', '.join(missing)}.")
+    if failed:
+        parts.append(f"Failed runs (OUT/failed/, see OUT/<run>.log): {', '.join(failed)}.")
+    parts += ["", "Each run folder also holds membrane.pvd with membrane_NNNN.vtp (the membrane with its receptors "
+              "and bonded vertices): open membrane.pvd in ParaView for the snapshots of Fig. 6.2 and 6.8b, which "
+              "this script does not draw."]
+    return parts
+
+
+def table_section(rows):
+    parts = ["## Comparison with chapter 6", "", "Agreement rules:", "", RULES, "",
+             "| quantity | case | thesis (section) | reproduced | ci95 | seeds | agreement |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        agreement = f"**{r.agreement}**" if r.agreement == DIFFERS else r.agreement
+        parts.append(f"| {r.quantity} | {r.case} | {r.thesis} ({r.where}) | {r.reproduced} | {r.ci95} | {r.seeds} | "
+                     f"{agreement} |")
+    agree, differ = (sum(r.agreement == a for r in rows) for a in (AGREES, DIFFERS))
+    parts += ["", f"{len(rows)} rows: {agree} agree, {differ} differ, {len(rows) - agree - differ} not judged (n/a)."]
+    return parts
+
+
+REASONS = {
+    "bonds": "Bond formation is rare and random (the on rate falls off with the receptor-ligand gap, eq. 91): "
+             "a transit forms bonds at a few cell-wall contacts only, so the thesis's single realisation and a "
+             "seed mean can differ by more than the seed-to-seed CI. The contacts depend on what the thesis does not "
+             "give: the straight lengths and bend angle of our Fig. 6.1 centreline, the membrane shear modulus "
+             "(mu0 = 1472, ours), the initial flow (at rest, ours), and the time step (the quick profile runs 4x "
+             "the Table 6.1 step).",
+    "sites": "The number of sites counts clusters of formations closer than one cell diameter along the centreline; "
+             "it follows the number of cell-wall contacts, which depends on the centreline and flow choices above.",
+    "hotspot": "Where the cell touches the wall is set by the centrifugal drift in the bends and thus by the bend "
+               "geometry (our choice of straight lengths and bend angle) and the cell speed there; the thesis names "
+               "the segment from one realisation.",
+    "straight": "Bonds formed in the straight vessel: the cell came within d_on = 0.1 of the wall (see the max axis "
+                "offset in summary.csv against the clearance (D - d_c)/2 = 2.5); the thesis saw one contact and no "
+                "bonds.",
+    "area": "The area expansion is bounded by the global area constraint (K_area^tot, eq. 87); a larger value "
+            "points to harder wall contacts or a time step too large for the membrane forces.",
+    "transit": "The transit time includes the spin-up of the flow from rest (our choice; spin-up time ~18 is longer "
+               "than a transit), which the thesis does not state; the straight-to-curved ratio depends on it.",
+    "speed": "The centre speed carries DPD thermal noise and differs between seeds; with few seeds the difference of "
+             "two seed means is dominated by that noise and by the different wall contacts of each realisation.",
+    "offset": "The deviation from the axis in the bends (centrifugal drift) was not larger than in the straight "
+              "vessel: check the trajectories (Fig. 6.3) and the flow development.",
+    "leaks": "Plasma or cytoplasm particles crossed the membrane (counted by the solver): a defect of the model's "
+             "bounce-back at this time step, not a thesis difference; it changes the cell volume and the results of "
+             "this case should be read with care.",
+    "unfinished": "The cell did not travel one period before run.max_time: raise run.max_time in "
+                  "reproductions/chapter6/sweep.conf; the case's numbers cover part of the transit only.",
+}
+
+
+def differs_section(rows):
+    parts = ["## What differs and why", ""]
+    differing = [r for r in rows if r.agreement == DIFFERS]
+    if not differing:
+        return parts + ["Nothing differs among the rows that could be judged."]
+    for kind in dict.fromkeys(r.kind for r in differing):
+        items = "; ".join(f"{r.quantity} ({r.case}): {r.reproduced} vs thesis {r.thesis}"
+                          for r in differing if r.kind == kind)
+        parts.append(f"* **{items}.** {REASONS.get(kind, '')}")
+    parts += ["", "These reasons are the likely causes to check first, not measured attributions."]
+    return parts
+
+
+def figures_section(figures, out, report):
+    parts = ["## Figures", ""]
+    if not figures:
+        return parts + ["No figures: no run had data."]
+    folder = os.path.relpath(os.path.join(out, "figures"), os.path.dirname(os.path.abspath(report)))
+    for name, caption in figures:
+        parts += [f"![{caption}]({folder}/{name}.png)", "", f"*{caption}* (also {name}.pdf)", ""]
+    return parts
+
+
+def shown(path):
+    path = os.path.abspath(path)
+    return os.path.relpath(path, ROOT) if path.startswith(ROOT + os.sep) else path
+
+
+def write_report(report, out, groups, rows, figures, profile, failures=()):
+    seeds = profile_seeds(profile)
+    n_runs = sum(len(r) for r in groups.values())
+    parts = ["# Chapter 6 reproduction: a circulating tumour cell adhering in a curved microvessel", "",
+             f"Made by `make reproduce-chapter6 PROFILE={profile}` (redraw only: `make figures-chapter6 "
+             f"PROFILE={profile}`), i.e. `/usr/bin/python3 paper-figures/chapter6.py {shown(out)} {shown(report)}`. "
+             f"Comparison table: `{shown(os.path.join(out, 'comparison.csv'))}`; figures (PNG and PDF): "
+             f"`{shown(os.path.join(out, 'figures'))}/`.", "",
+             f"The thesis ran one realisation per case; this reproduction runs every case once per seed "
+             f"({', '.join(map(str, seeds)) or 'seeds of the profile'}; the seed sets the DPD noise, the receptor and "
+             "ligand placement and the bond draws). 'reproduced' is the mean over the seeds whose run ended "
+             "(summary.csv written, finished or not), ci95 = 1.96 std / sqrt(n) (blank for one seed).", ""]
+    if n_runs == 0:
+        parts += ["**Nothing ran**: no run folder <case>_s<seed> was found in "
+                  f"`{shown(out)}`. Every row below is 'n/a (not run)'.", ""]
+    parts += runs_section(groups, seeds, failed_runs(out)) + [""]
+    parts += table_section(rows) + [""] + differs_section(rows) + [""]
+    parts += figures_section(figures, out, report)
+    if failures:
+        parts += [f"**Figures that failed** (see the script's error output): {', '.join(failures)}.", ""]
+    parts += choices_section() + [""]
+    os.makedirs(os.path.dirname(os.path.abspath(report)), exist_ok=True)
+    with open(report, "w") as f:
+        f.write("\n".join(parts))
+    print("wrote", report)
+
+
