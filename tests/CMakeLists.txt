@@ -10,7 +10,7 @@ function(biofsi_unit_tests area)
   endif()
 endfunction()
 
-foreach(area lattice units io lbm boundary flow analysis structure ibm cilium geometry dpd membrane adhesion ctc)
+foreach(area core lattice units io lbm boundary flow analysis structure ibm cilium geometry dpd membrane adhesion ctc)
   biofsi_unit_tests(${area})
 endforeach()
 add_subdirectory(app)

@@ -9,6 +9,7 @@ inline constexpr int done = 0;
 inline constexpr int failed = 1;     // an error while running (I/O, ...)
 inline constexpr int bad_input = 2;  // command line or scene; nothing was written
 inline constexpr int unstable = 3;   // the run stopped unstable; what it wrote is kept
+inline constexpr int interrupted = 4;  // SIGINT/SIGTERM: stopped after a whole step, outputs closed
 }  // namespace exit_code
 
 int run_command(const CommandLine& cl);       // run.cpp

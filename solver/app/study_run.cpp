@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/commands.hpp"
+#include "core/stop_on_signal.hpp"
 
 namespace biofsi::app {
 
@@ -12,6 +13,10 @@ int run_study_and_close(io::RunDirectory& run, const io::Scene& scene, const std
     study();
     run.close(io::RunOutcome::finished);
     return exit_code::done;
+  } catch (const core::Interrupted& e) {
+    std::cerr << "biofsi: " << e.what() << "\n";
+    run.close(io::RunOutcome::interrupted, e.what());
+    return exit_code::interrupted;
   } catch (const std::runtime_error& e) {
     std::cerr << "biofsi: scene " << scene.file().string() << ": " << e.what() << "\n";
     run.close(io::RunOutcome::unstable, e.what());

@@ -176,9 +176,10 @@ void RunDirectory::close(RunOutcome outcome, const std::string& message) {
   committed_ = true;
   closed_ = true;
   const std::string suffix = message.empty() ? "" : ": " + message;
-  const std::string status = outcome == RunOutcome::finished   ? "finished" + suffix
-                             : outcome == RunOutcome::unstable ? "unstable" + suffix
-                                                               : "failed" + suffix;
+  const std::string status = outcome == RunOutcome::finished      ? "finished" + suffix
+                             : outcome == RunOutcome::unstable    ? "unstable" + suffix
+                             : outcome == RunOutcome::interrupted ? "interrupted" + suffix
+                                                                  : "failed" + suffix;
   set("status", json_string(status));
   set("end_time", json_string(iso_time()));
   set("wall_time_s", detail::format_number(wall_seconds()));

@@ -31,7 +31,7 @@ struct RunInfo {
   int threads = 0;  // 0: omp_get_max_threads()
 };
 
-enum class RunOutcome { finished, unstable, failed };
+enum class RunOutcome { finished, unstable, interrupted, failed };  // interrupted: by SIGINT/SIGTERM
 
 class RunDirectory {
  public:

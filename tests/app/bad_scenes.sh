@@ -70,6 +70,19 @@ group_ctc() {
     || { fail "ctc small: particles crossed the membrane"; return; }
   awk -F, 'END { exit !($9 > 0.01) }' "$dir/series.csv" || { fail "ctc small: the cell did not move downstream"; return; }
   pass "ctc small"
+  # SIGTERM during the transit: it stops after the current step, writes summary.csv (not
+  # finished), closes run.json as interrupted and exits 4.
+  "$biofsi" ctc "$c/small.ini" --results "$results" --run-id stopped --set run.max_time=1000 >"$work/out" 2>"$work/err" &
+  local pid=$! rc
+  sleep 2
+  kill -TERM "$pid"
+  wait "$pid"
+  rc=$?
+  dir="$results/small/stopped"
+  if [[ $rc -eq 4 ]] && awk -F, 'NR == 2 { exit !($1 == 0) }' "$dir/summary.csv" \
+     && grep -q '"status": "interrupted' "$dir/run.json" && grep -q "interrupted by a signal" "$work/err"; then
+    pass "ctc interrupted by SIGTERM"
+  else fail "ctc interrupted: exit $rc, $(tail -c 300 "$work/err")"; fi
 }
 
 group_cilium() {
