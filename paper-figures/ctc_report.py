@@ -1,4 +1,6 @@
 """Chapter 6 (paper-figures/chapter6.py): the markdown report (reproductions/chapter6/REPORT.md)."""
+import csv
+import glob
 import os
 
 
@@ -53,7 +55,7 @@ def choices_section():
     return parts
 
 
-def runs_section(groups, expected_seeds, failed):
+def runs_section(out, groups, expected_seeds, failed):
     parts = ["## Runs found", "",
              "| case | seed | finished | transit time | steps | particles | wall s | dt | f | K_b | vessel |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -71,10 +73,31 @@ def runs_section(groups, expected_seeds, failed):
     if missing:
         parts.append(f"Not (yet) there: {', '.join(missing)}.")
     if failed:
-        parts.append(f"Failed runs (OUT/failed/, see OUT/<run>.log): {', '.join(failed)}.")
+        parts += failed_table(out, failed)
     parts += ["", "Each run folder also holds membrane.pvd with membrane_NNNN.vtp (the membrane with its receptors "
               "and bonded vertices): open membrane.pvd in ParaView for the snapshots of Fig. 6.2 and 6.8b, which "
               "this script does not draw."]
+    return parts
+
+
+def failed_table(out, failed):
+    """Where and why each failed run stopped: the last row of its series.csv and the last line of
+    its log (OUT/<run>.log, the program's one-line reason)."""
+    parts = ["Failed runs (kept in OUT/failed/<run>/, log OUT/<run>.log):", "",
+             "| run | stopped at t | centre y | bonds then | max bonds | area A/A0 - 1 then | reason |",
+             "|---|---|---|---|---|---|---|"]
+    for run in failed:
+        series = glob.glob(os.path.join(out, "failed", run, "*", run, "series.csv"))
+        rows = list(csv.DictReader(open(series[0]))) if series else []
+        log = os.path.join(out, f"{run}.log")
+        reason = open(log).read().strip().splitlines()[-1] if os.path.isfile(log) else "(no log)"
+        reason = reason.split(": ctc: ", 1)[-1].replace("|", "/")
+        if rows:
+            last, bonds = rows[-1], [float(r["bonds"]) for r in rows]
+            parts.append(f"| {run} | {float(last['time']):.4g} | {float(last['y']):.4g} | {float(last['bonds']):.0f} | "
+                         f"{max(bonds):.0f} | {float(last['area_ratio']) - 1:.3%} | {reason} |")
+        else:
+            parts.append(f"| {run} | | | | | | {reason} |")
     return parts
 
 
@@ -165,7 +188,7 @@ def write_report(report, out, groups, rows, figures, profile, failures=()):
     if n_runs == 0:
         parts += ["**Nothing ran**: no run folder <case>_s<seed> was found in "
                   f"`{shown(out)}`. Every row below is 'n/a (not run)'.", ""]
-    parts += runs_section(groups, seeds, failed_runs(out)) + [""]
+    parts += runs_section(out, groups, seeds, failed_runs(out)) + [""]
     parts += table_section(rows) + [""] + differs_section(rows) + [""]
     parts += figures_section(figures, out, report)
     if failures:
