@@ -22,7 +22,7 @@ from figure_io import save
 import matplotlib.pyplot as plt  # noqa: E402  (figure_io selected the Agg backend)
 from matplotlib.colors import to_rgb  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
-from ctc_runs import (COLOURS, HOTSPOT_BIN, LABELS, SPEED_BIN, bond_probability, case_names,
+from ctc_runs import (failed_runs, COLOURS, HOTSPOT_BIN, LABELS, SPEED_BIN, bond_probability, case_names,
     centreline_length, draw_vessel, ended, find_runs, formation_clusters, period, segments, speed_profile,
     vessel_layout, with_series)
 from ctc_compare import comparison_rows, write_comparison
@@ -342,7 +342,7 @@ def main(argv):
         cases = cases[:1]
     groups = find_runs(out, case_names())
     groups = {c: runs for c, runs in groups.items() if c in cases or runs}
-    rows = comparison_rows(groups)
+    rows = comparison_rows(groups, failed_runs(out))
     write_comparison(rows, os.path.join(out, "comparison.csv"))
     figures, failures = [], []
     for draw in FIGURES:

@@ -210,9 +210,22 @@ def health_rows(groups):
     return rows
 
 
-def comparison_rows(groups):
+def failed_rows(groups, failed):
+    """Per case: the runs that stopped unstable (OUT/failed/<case>_s<seed>) among all its runs."""
+    rows = []
+    for case, runs in groups.items():
+        count = sum(name.rsplit("_s", 1)[0] == case for name in failed)
+        row = Row("runs that stopped unstable", case, "run check", "0", kind="failed")
+        if count or ended(runs):
+            row.reproduced, row.seeds = str(count), str(count + len(ended(runs)))
+            row.agreement = verdict(count == 0)
+        rows.append(row)
+    return rows
+
+
+def comparison_rows(groups, failed=()):
     return (bond_rows(groups) + site_rows(groups) + membrane_rows(groups) + transit_rows(groups)
-            + bending_rows(groups) + trend_rows(groups) + health_rows(groups))
+            + bending_rows(groups) + trend_rows(groups) + health_rows(groups) + failed_rows(groups, failed))
 
 
 def write_comparison(rows, path):

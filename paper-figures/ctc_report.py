@@ -119,7 +119,7 @@ REASONS = {
              "a transit forms bonds at a few cell-wall contacts only, so the thesis's single realisation and a "
              "seed mean can differ by more than the seed-to-seed CI. The contacts depend on what the thesis does not "
              "give: the straight lengths and bend angle of our Fig. 6.1 centreline, the membrane shear modulus "
-             "(mu0 = 1472, ours), the initial flow (at rest, ours), and the time step (the quick profile runs 4x "
+             "(mu0 = 14720, ours), the initial flow (at rest, ours), and the time step (the quick profile runs 4x "
              "the Table 6.1 step).",
     "sites": "The number of sites counts clusters of formations closer than one cell diameter along the centreline; "
              "it follows the number of cell-wall contacts, which depends on the centreline and flow choices above.",
@@ -140,6 +140,11 @@ REASONS = {
     "leaks": "Plasma or cytoplasm particles crossed the membrane (counted by the solver): a defect of the model's "
              "bounce-back at this time step, not a thesis difference; it changes the cell volume and the results of "
              "this case should be read with care.",
+    "failed": "The run stopped unstable (see the failed-runs table above: where, with how many bonds, and the "
+              "program's reason). At the first wall contact many receptors come within d_on at once, and the bonds "
+              "(K_s = 467000, each pulling with up to K_s (d_off - l_b0) = 3.5e4 on a vertex of mass 1) stretch a "
+              "WLC spring past l_max: the cell meets the wall far faster than in the thesis (DPD Re ~ 800 at bend 1, "
+              "see the reproduction README), and the thesis gives no membrane shear modulus to set against the bonds.",
     "unfinished": "The cell did not travel one period before run.max_time: raise run.max_time in "
                   "reproductions/chapter6/sweep.conf; the case's numbers cover part of the transit only.",
 }
