@@ -74,24 +74,30 @@ def runs_section(out, groups, expected_seeds, failed):
         parts.append(f"Not (yet) there: {', '.join(missing)}.")
     if failed:
         parts += failed_table(out, failed)
+    stopped = os.path.join(out, "stopped")
+    if os.path.isdir(stopped):  # runs ended by hand (kill) before run.max_time, without a summary
+        parts += [""] + failed_table(out, sorted(os.listdir(stopped)), "stopped",
+                                     "Runs stopped by hand before they ended (OUT/stopped/<run>/; no summary.csv, "
+                                     "so not in the table below; their partial series are drawn nowhere):")
     parts += ["", "Each run folder also holds membrane.pvd with membrane_NNNN.vtp (the membrane with its receptors "
               "and bonded vertices): open membrane.pvd in ParaView for the snapshots of Fig. 6.2 and 6.8b, which "
               "this script does not draw."]
     return parts
 
 
-def failed_table(out, failed):
+def failed_table(out, failed, folder="failed",
+                 title="Failed runs (kept in OUT/failed/<run>/, log OUT/<run>.log):"):
     """Where and why each failed run stopped: the last row of its series.csv and the last line of
     its log (OUT/<run>.log, the program's one-line reason)."""
-    parts = ["Failed runs (kept in OUT/failed/<run>/, log OUT/<run>.log):", "",
+    parts = [title, "",
              "| run | stopped at t | centre y | bonds then | max bonds | area A/A0 - 1 then | reason |",
              "|---|---|---|---|---|---|---|"]
     for run in failed:
-        series = glob.glob(os.path.join(out, "failed", run, "*", run, "series.csv"))
+        series = glob.glob(os.path.join(out, folder, run, "*", run, "series.csv"))
         rows = list(csv.DictReader(open(series[0]))) if series else []
         log = os.path.join(out, f"{run}.log")
         reason = open(log).read().strip().splitlines()[-1] if os.path.isfile(log) else "(no log)"
-        reason = reason.split(": ctc: ", 1)[-1].replace("|", "/")
+        reason = reason.split(": ctc: ", 1)[-1].replace("|", "/") if folder == "failed" else "killed by hand"
         if rows:
             last, bonds = rows[-1], [float(r["bonds"]) for r in rows]
             parts.append(f"| {run} | {float(last['time']):.4g} | {float(last['y']):.4g} | {float(last['bonds']):.0f} | "
