@@ -81,6 +81,13 @@ def numeric_row(quantity, case, where, thesis, values, kind, **tolerance):
     return row
 
 
+def judged_row(row, values, ok):
+    """Fills `row` with the seed mean and ci95 of `values` and ok(mean, values) as its verdict."""
+    mean, ci, n = mean_ci(values)
+    row.reproduced, row.ci95, row.seeds, row.agreement = fmt(mean), fmt(ci), str(n), verdict(ok(mean, values))
+    return row
+
+
 def bond_rows(groups):
     rows = []
     for case, thesis in THESIS_MEAN_BONDS.items():
@@ -93,17 +100,11 @@ def bond_rows(groups):
     runs = ended(groups.get("straight_f30", []))
     formed = [r.value("bonds_formed") for r in runs]
     row = Row("bonds formed (straight vessel)", "straight_f30", "6.2", "0", kind="straight")
-    if runs:
-        mean, ci, n = mean_ci(formed)
-        row.reproduced, row.ci95, row.seeds, row.agreement = fmt(mean), fmt(ci), str(n), verdict(max(formed) == 0)
-    rows.append(row)
+    rows.append(judged_row(row, formed, lambda mean, v: max(v) == 0) if runs else row)
     runs = ended(groups.get("curved_f30", []))
     p_bonded = [1.0 - bond_probability(r).get(0, 1.0) for r in runs]
     row = Row("fraction of time with >= 1 bond", "curved_f30", "6.2", "< 0.1", kind="bonds")
-    if runs:
-        mean, ci, n = mean_ci(p_bonded)
-        row.reproduced, row.ci95, row.seeds, row.agreement = fmt(mean), fmt(ci), str(n), verdict(mean < 0.1)
-    rows.append(row)
+    rows.append(judged_row(row, p_bonded, lambda mean, v: mean < 0.1) if runs else row)
     return rows
 
 
@@ -133,10 +134,7 @@ def membrane_rows(groups):
         runs = ended(groups.get(case, []))
         values = [100.0 * r.value("max_area_expansion") for r in runs]
         row = Row("max area expansion (%)", case, "6.2", "< 6", kind="area")
-        if runs:
-            mean, ci, n = mean_ci(values)
-            row.reproduced, row.ci95, row.seeds, row.agreement = fmt(mean), fmt(ci), str(n), verdict(max(values) < 6.0)
-        rows.append(row)
+        rows.append(judged_row(row, values, lambda mean, v: max(v) < 6.0) if runs else row)
     return rows
 
 

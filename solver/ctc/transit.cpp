@@ -133,6 +133,7 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
 
   io::ProgressLine progress(directory.parent_path().filename().string(), static_cast<std::uint64_t>(max_steps));
   const core::StopOnSignal stop;  // SIGINT/SIGTERM: end after the current step, write the summary
+  bool interrupted = false;
   sample(initial);
   if (snapshot_every) snapshots.write(system);
   CellState c = initial;
@@ -158,7 +159,8 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
       } else {
         ++steps_with[0];
       }
-      const bool last = n == max_steps;
+      interrupted = stop.requested();  // read once: this step then ends the run like the last one
+      const bool last = n == max_steps || interrupted;
       if (n % sample_every == 0 || last) {
         c = system.cell_state();
         sample(c);
@@ -166,11 +168,7 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
       }
       if (snapshot_every && (n % snapshot_every == 0 || out.finished || last)) snapshots.write(system);
       progress.update(static_cast<std::uint64_t>(n));
-      if (out.finished) break;
-      if (stop.requested()) {
-        if (!(n % sample_every == 0 || last)) sample(c = system.cell_state());
-        break;
-      }
+      if (out.finished || interrupted) break;
     }
   } catch (const std::domain_error& e) {  // a WLC spring reached l_max, a degenerate triangle, ...
     throw std::runtime_error(std::string("ctc: membrane unstable (") + e.what() + ") at " + describe_state(system));
@@ -195,7 +193,7 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
                double(out.bonds_formed), double(out.formation_sites), out.hotspot_arclength, out.max_area_expansion,
                out.min_volume_ratio, double(out.max_leaks), out.max_height, out.max_axis_offset, double(out.steps),
                double(out.particles), out.seconds});
-  if (stop.requested())
+  if (interrupted)
     throw core::Interrupted("ctc: interrupted by a signal at t = " + std::to_string(out.transit_time) + " (" +
                             std::to_string(out.steps) + " steps): summary.csv and the series up to there are written");
   return out;

@@ -20,10 +20,14 @@ DihedralBending::DihedralBending(const TriangleMesh& mesh, double k_b, double un
   for (const auto& [a, b, c, d] : dihedrals_) {
     // From the mesh: cos and sin as add_forces computes them, so the reference state's
     // energy is round-off (1 - cos^2 - sin^2), not the atan2/cos round trip's.
+    if (!std::isnan(uniform_theta0)) {
+      cos_theta0_.push_back(std::cos(uniform_theta0));
+      sin_theta0_.push_back(std::sin(uniform_theta0));
+      continue;
+    }
     const DihedralAngle angle = dihedral_angle_with_gradient(x.col(a), x.col(b), x.col(c), x.col(d));
-    const bool uniform = !std::isnan(uniform_theta0);
-    cos_theta0_.push_back(uniform ? std::cos(uniform_theta0) : angle.cos_theta);
-    sin_theta0_.push_back(uniform ? std::sin(uniform_theta0) : angle.sin_theta);
+    cos_theta0_.push_back(angle.cos_theta);
+    sin_theta0_.push_back(angle.sin_theta);
   }
 }
 
