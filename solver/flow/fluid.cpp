@@ -56,7 +56,7 @@ inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n,
     for (int a = 0; a < 3; ++a)
       for (int w = 0; w < W; ++w) b.force[a][w] = p.force[a];
   }
-  lbm::collide_block<Var>(b, p);
+  lbm::collide_block<Var>(b, p, fluid.power_law_tau());
 #pragma GCC unroll 19
   for (int i = 0; i < Q; ++i)
 #pragma omp simd
@@ -175,7 +175,12 @@ std::array<StepFunction, 2> pick_variant(const FluidSetup& s) {
 
 // Member definitions -------------------------------------------------------
 
-Fluid::Fluid(FluidSetup setup) : setup_(std::move(setup)), storage_(setup_.extent) {
+Fluid::Fluid(FluidSetup setup)
+    : setup_(std::move(setup)),
+      // A Newtonian fluid never reads the table: the default one (n = 1) costs nothing.
+      power_law_tau_(setup_.viscosity == lbm::Viscosity::power_law ? setup_.params.power_law
+                                                                  : lbm::PowerLaw{}),
+      storage_(setup_.extent) {
   if (!(setup_.params.tau > 0.5))
     throw std::invalid_argument("fluid tau = " + std::to_string(setup_.params.tau) +
                                 " must be > 0.5 (nu = (tau - 1/2)/3 > 0, eq. 11)");
@@ -284,7 +289,7 @@ double Fluid::local_tau(int x, int y, int z) const {
   const auto m = lbm::cell_moments<true>(f.data(), F.data());
   double pi[6];
   lbm::corrected_noneq_stress<true>(f.data(), m, F.data(), pi);
-  return lbm::power_law_tau(lbm::shear_rate_times_tau(pi, m.rho), setup_.params.power_law);
+  return power_law_tau_(lbm::shear_rate_times_tau(pi, m.rho));
 }
 
 std::array<double, 6> Fluid::deviatoric_stress(int x, int y, int z) const {

@@ -13,6 +13,7 @@
 #include "lbm/collision.hpp"
 #include "lbm/lattice_storage.hpp"
 #include "lbm/model.hpp"
+#include "lbm/power_law_tau.hpp"
 
 namespace biofsi::flow {
 
@@ -43,6 +44,8 @@ public:
 
   const FluidSetup& setup() const { return setup_; }
   const Extent& extent() const { return setup_.extent; }
+  // tau of the power-law fluid as a function of gammadot * tau (the kernel's table).
+  const lbm::PowerLawTau& power_law_tau() const { return power_law_tau_; }
   long time() const { return time_; }
 
   // Sets every cell to the equilibrium of the given density and velocity.
@@ -86,6 +89,7 @@ public:
 
 private:
   FluidSetup setup_;
+  lbm::PowerLawTau power_law_tau_;  // built from setup_.params.power_law
   lbm::LatticeStorage storage_;
   boundary::LinkLists links_;
   std::vector<OnNodeSite> sites_;

@@ -10,6 +10,7 @@
 #include "lattice/equilibrium.hpp"
 #include "lattice/mrt.hpp"
 #include "lbm/model.hpp"
+#include "lbm/power_law_tau.hpp"
 
 namespace biofsi::lbm {
 
@@ -113,27 +114,6 @@ inline double shear_rate_times_tau(const double pi[6], double rho) {
   return std::sqrt(2.0 * pp) / (2.0 * rho * lattice::cs2);
 }
 
-// Local tau of the power-law fluid: solve gammadot * tau(gammadot) = P with
-// tau = 1/2 + m gammadot^(n-1)/cs2, i.e. g(x) = x/2 + 3 m x^n - P = 0, which is
-// increasing in x with a root in [0, 2P]. Newton safeguarded by bisection;
-// the result is clamped to [tau_min, tau_max].
-inline double power_law_tau(double P, const PowerLaw& pl) {
-  if (!(P > 0)) return pl.n < 1 ? pl.tau_max : pl.tau_min;
-  // Newton on h(y) = ln(x/2 + 3 m x^n) - ln P with y = ln x: h has slope
-  // between min(n, 1) and max(n, 1), nearly constant, so a few iterations
-  // from the smaller single-term root reach 1e-12.
-  const double lnP = std::log(P), a = 3.0 * pl.m;
-  double y = std::min(std::log(2.0 * P), (lnP - std::log(a)) / pl.n);
-  for (int it = 0; it < 30; ++it) {
-    const double x = std::exp(y), t1 = 0.5 * x, t2 = a * std::exp(pl.n * y);
-    const double step = (std::log(t1 + t2) - lnP) * (t1 + t2) / (t1 + pl.n * t2);
-    y -= step;
-    if (std::abs(step) < 1e-12) break;
-  }
-  return std::clamp(P / std::exp(y), pl.tau_min, pl.tau_max);
-}
-
-
 template <bool forced, int W>
 inline BlockMoments<W> block_moments(const Block<W>& b) {
   BlockMoments<W> m;
@@ -159,10 +139,10 @@ inline BlockMoments<W> block_moments(const Block<W>& b) {
 }
 
 // Local tau of every cell of a block. Power-law: the forcing-corrected
-// non-equilibrium stress (vectorised over the block), then the scalar solve.
+// non-equilibrium stress (vectorised over the block), then the tabulated solve.
 template <class Var, int W>
 inline void block_tau(const Block<W>& b, const BlockMoments<W>& m, const CollisionParams& p,
-                      double tau[W]) {
+                      const PowerLawTau& power_law_tau, double tau[W]) {
   if constexpr (Var::viscosity == Viscosity::newtonian) {
     for (int w = 0; w < W; ++w) tau[w] = p.tau;
   } else {
@@ -173,7 +153,7 @@ inline void block_tau(const Block<W>& b, const BlockMoments<W>& m, const Collisi
       noneq_stress_of<Var::forced>(b, m, w, pi);
       P[w] = shear_rate_times_tau(pi, m.rho[w]);
     }
-    for (int w = 0; w < W; ++w) tau[w] = power_law_tau(P[w], p.power_law);
+    for (int w = 0; w < W; ++w) tau[w] = power_law_tau(P[w]);
   }
 }
 
@@ -302,11 +282,12 @@ template <bool forced, int W>
 
 // The whole update of one variant on a block: f holds the incoming
 // (post-streaming) populations on entry and the post-collision ones on exit.
+// power_law_tau is p.power_law's table (read by power-law variants only).
 template <class Var, int W>
-inline void collide_block(Block<W>& b, const CollisionParams& p) {
+inline void collide_block(Block<W>& b, const CollisionParams& p, const PowerLawTau& power_law_tau) {
   const BlockMoments<W> m = block_moments<Var::forced>(b);
   double tau[W];
-  block_tau<Var>(b, m, p, tau);
+  block_tau<Var>(b, m, p, power_law_tau, tau);
   if constexpr (Var::collision == Collision::bgk)
     collide_bgk<Var::forced>(b, m, tau);
   else
@@ -315,11 +296,12 @@ inline void collide_block(Block<W>& b, const CollisionParams& p) {
 
 // Single-cell form.
 template <class Var>
-inline void collide_cell(double* f, const double* force, const CollisionParams& p) {
+inline void collide_cell(double* f, const double* force, const CollisionParams& p,
+                         const PowerLawTau& power_law_tau) {
   Block<1> b;
   for (int i = 0; i < Q; ++i) b.f[i][0] = f[i];
   for (int a = 0; a < 3; ++a) b.force[a][0] = Var::forced ? force[a] : 0.0;
-  collide_block<Var>(b, p);
+  collide_block<Var>(b, p, power_law_tau);
   for (int i = 0; i < Q; ++i) f[i] = b.f[i][0];
 }
 

@@ -1,6 +1,6 @@
 // The collision variants against their definitions: conservation, MRT moment
-// equilibria and forcing source from the matrix, MRT == BGK for equal rates,
-// and the power-law relaxation time against its defining equation.
+// equilibria and forcing source from the matrix, MRT == BGK for equal rates
+// (the power-law relaxation time: test_power_law_tau.cpp).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -11,6 +11,8 @@ using namespace biofsi;
 using namespace biofsi::lbm;
 
 namespace {
+const PowerLawTau newtonian{PowerLaw{}};  // not read by the Newtonian variants
+
 lattice::Populations perturbed_equilibrium(unsigned seed) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> d(-1e-3, 1e-3);
@@ -27,7 +29,7 @@ TEST(Mrt, EquilibriumMomentsAreMTimesTheEquilibrium) {
   CollisionParams p;
   p.tau = 1.0;
   p.mrt = {1, 1, 1, 1, 1};
-  collide_cell<Variant<Collision::mrt, Forcing::none, Viscosity::newtonian>>(f.data(), nullptr, p);
+  collide_cell<Variant<Collision::mrt, Forcing::none, Viscosity::newtonian>>(f.data(), nullptr, p, newtonian);
   const auto feq = lattice::equilibrium(m.rho, {m.u[0], m.u[1], m.u[2]});
   for (int i = 0; i < Q; ++i) EXPECT_NEAR(f[i], feq[i], 1e-15) << i;
 }
@@ -42,8 +44,8 @@ TEST(Mrt, ForcingSourceIsMTimesGuoPopulations) {
     const double s = 1.0 / tau;
     p.mrt = {s, s, s, s, s};
     p.tau = tau;
-    collide_cell<Variant<Collision::bgk, Forcing::field, Viscosity::newtonian>>(a.data(), F, p);
-    collide_cell<Variant<Collision::mrt, Forcing::field, Viscosity::newtonian>>(b.data(), F, p);
+    collide_cell<Variant<Collision::bgk, Forcing::field, Viscosity::newtonian>>(a.data(), F, p, newtonian);
+    collide_cell<Variant<Collision::mrt, Forcing::field, Viscosity::newtonian>>(b.data(), F, p, newtonian);
     for (int i = 0; i < Q; ++i) EXPECT_NEAR(a[i], b[i], 1e-15) << "tau " << tau << " i " << i;
   }
 }
@@ -57,30 +59,11 @@ TEST(Collision, ConservesMassAndAddsTheForceToTheMomentum) {
     CollisionParams p;
     p.tau = 0.8;
     if (model == Collision::bgk)
-      collide_cell<Variant<Collision::bgk, Forcing::field, Viscosity::newtonian>>(f.data(), F, p);
+      collide_cell<Variant<Collision::bgk, Forcing::field, Viscosity::newtonian>>(f.data(), F, p, newtonian);
     else
-      collide_cell<Variant<Collision::mrt, Forcing::field, Viscosity::newtonian>>(f.data(), F, p);
+      collide_cell<Variant<Collision::mrt, Forcing::field, Viscosity::newtonian>>(f.data(), F, p, newtonian);
     EXPECT_NEAR(lattice::density(f), rho0, 1e-15);
     const auto j1 = lattice::momentum(f);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(j1[a] - j0[a], F[a], 1e-15);
   }
-}
-
-TEST(PowerLaw, TauSolvesTheDefiningEquation) {
-  for (double n : {0.5, 0.7, 1.0, 1.5}) {
-    PowerLaw pl{0.05, n, 0.5001, 1e6};
-    for (double P : {1e-6, 1e-4, 1e-2}) {
-      const double tau = power_law_tau(P, pl);
-      const double gammadot = P / tau;
-      EXPECT_NEAR(tau, 0.5 + 3.0 * pl.m * std::pow(gammadot, n - 1), 1e-10 * tau) << n << " " << P;
-    }
-  }
-}
-
-TEST(PowerLaw, TauIsClampedToItsBounds) {
-  PowerLaw thinning{0.05, 0.5, 0.51, 2.0};
-  EXPECT_DOUBLE_EQ(power_law_tau(0.0, thinning), 2.0);
-  EXPECT_DOUBLE_EQ(power_law_tau(1e-12, thinning), 2.0);
-  PowerLaw thickening{0.05, 1.5, 0.51, 2.0};
-  EXPECT_DOUBLE_EQ(power_law_tau(0.0, thickening), 0.51);
 }
