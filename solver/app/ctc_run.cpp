@@ -25,10 +25,10 @@ int ctc_command(const CommandLine& cl) {
   return run_study_and_close(run, scene, [&] {
     const ctc::TransitSummary r = ctc::run_transit(p, run.root());
     std::printf("biofsi ctc: %s: %s at t = %.4g (%ld steps, %zu particles) in %.3g s; mean bonds %.4g, max %d, "
-                "area expansion max %.3g%%, leaks max %d\n",
+                "area expansion max %.3g%%, leaks max %d; membrane sub-steps mean %.3g, max %d\n",
                 run.root().string().c_str(), r.finished ? "transit done" : "transit NOT done by run.max_time",
                 r.transit_time, r.steps, r.particles, r.seconds, r.mean_bonds, r.max_bonds, 100 * r.max_area_expansion,
-                r.max_leaks);
+                r.max_leaks, r.mean_substeps, r.max_substeps);
   });
 }
 

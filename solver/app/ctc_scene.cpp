@@ -33,8 +33,11 @@ io::SceneSchema make_schema() {
       .real("cell.release_y", 0.0, "um", "release position along y (0: the middle of the joined straights)")
       .integer("cell.mesh_level", 4, "", "icosphere subdivision (level 4: 2562 vertices; n_r needs >= 4 at d_c = 9)",
                Range::between(1, 6))
-      .integer("cell.substeps", 40, "", "membrane and bond forces sub-cycled this many times per DPD step (r-RESPA)",
+      .integer("cell.substeps", 20, "", "membrane and bond forces sub-cycled at least this many times per DPD step "
+               "(r-RESPA; more while a spring nears l_max or bonds hold, see solver/ctc/parameters.hpp)",
                Range::between(1, 1000))
+      .integer("cell.max_substeps", 2560, "", "the most sub-steps one DPD step may take (a step that fails with them stops "
+               "the run)", Range::between(1, 100000))
       .real("cell.bending", 841.12, "", "K_b of eq. 86 (Table 6.1)", Range::at_least(0))
       .real("cell.shear_modulus", 14720.0, "", "mu0 of the WLC-POW network (not in Table 6.1: 10x Fedosov 2010's red cell, "
             "see solver/ctc/parameters.hpp)",
@@ -104,6 +107,7 @@ ctc::CtcParameters build_ctc_case(const io::Scene& s) {
   p.cell.release_y = s.real("cell.release_y");
   p.cell.mesh_level = static_cast<int>(s.integer("cell.mesh_level"));
   p.cell.substeps = static_cast<int>(s.integer("cell.substeps"));
+  p.cell.max_substeps = static_cast<int>(s.integer("cell.max_substeps"));
   p.cell.membrane.bending_stiffness = s.real("cell.bending");
   p.cell.membrane.wlc.shear_modulus = s.real("cell.shear_modulus");
   p.cell.membrane.wlc.kBT = p.fluid.kBT;

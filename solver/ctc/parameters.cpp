@@ -60,6 +60,8 @@ void CtcParameters::validate() const {
     require(receptors_per_vertex(cell, bonds.receptor_density) <= 1.0, "cell.mesh_level", cell.mesh_level,
             "levels whose vertices carry at most one receptor (n_r * vertex area <= 1)");
   require(cell.substeps >= 1 && cell.substeps <= 1000, "cell.substeps", cell.substeps, "[1, 1000]");
+  require(cell.max_substeps >= cell.substeps && cell.max_substeps <= 100000, "cell.max_substeps",
+          cell.max_substeps, "[cell.substeps, 100000]");
   require(run.max_time > 0, "run.max_time", run.max_time, "(0, inf)");
   require(run.transit_fraction > 0, "run.transit_fraction", run.transit_fraction, "(0, inf)");
   require(run.sample_interval >= fluid.dt, "run.sample_interval", run.sample_interval, "[fluid.dt, inf)");

@@ -54,13 +54,19 @@ struct CellParameters {
   double release_height = 7.0;   // H0 (Table 6.1), above the lower wall at O
   double release_y = 0.0;
   int mesh_level = 4;            // icosphere subdivision
-  // Membrane and bond forces sub-cycled this many times per DPD step (r-RESPA): a bond
-  // (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) is far stiffer than the fluid's forces,
-  // and a WLC spring's stiffness grows as 1/(1 - l/l_max)^3. Measured (curved, f = 30,
-  // dt = 1e-3): with 10, the ~20 bonds of the first wall contact drove a spring past l_max
-  // at t = 3.22, and so did 10 raised to 40 only while a spring was beyond l/l_max = 0.7
-  // (t = 3.24; not measured whether the spring outran the per-step check or 40 did not suffice); 40 throughout ran to t = 8.
-  int substeps = 40;
+  // Membrane and bond forces sub-cycled per DPD step (r-RESPA), adaptively: at least
+  // `substeps`, and as many as omega_max dt / substep_phase where omega_max bounds the
+  // stiffest vertex's frequency (springs and bonds, dpd::Simulation::AdaptiveSubsteps), at
+  // most `max_substeps`. A bond (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) is far
+  // stiffer than the fluid's forces, and a WLC spring's stiffness grows as
+  // 1/(1 - l/l_max)^3. Measured (curved, f = 30, seed 1, first bonded wall contact at
+  // t = 3.1-3.4) with fixed counts: 40 sub-steps at dt = 1e-3 and 10 at dt = 2.5e-4 (the
+  // same h = 2.5e-5) both drove a spring past l_max at t = 3.22 with 15-22 bonds, so did
+  // mu0 three times larger (t = 3.245); 160 (h = 6.25e-6) came through with up to 39 bonds.
+  // Adaptive sub-steps pay for that only during such contacts.
+  int substeps = 20;
+  int max_substeps = 2560;
+  double substep_phase = 0.1;  // omega_max h per sub-step (velocity Verlet: stable below 2)
   double membrane_repulsion = 25.0;    // a between membrane vertices and fluid / wall
   double membrane_friction = 4.5;      // gamma between membrane vertices and fluid
   double membrane_wall_friction = 0.0; // gamma between membrane vertices and wall particles

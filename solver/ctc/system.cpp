@@ -116,8 +116,10 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   sim_->set_body_force_field([wall, per_particle](const Vec3& x) {
     return Vec3(per_particle * wall->vessel().flow_direction(x));
   });
-  sim_->set_fast_forces(vertex_ids_, p_.cell.substeps,
-                        [this](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) { cell_forces(x, f); });
+  sim_->set_fast_forces(
+      vertex_ids_, {p_.cell.substeps, p_.cell.max_substeps, p_.cell.substep_phase},
+      [this](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) { cell_forces(x, f); },
+      [this](const Eigen::Matrix3Xd& x) { return cell_force_frequency(x); });
   sim_->set_moving_boundary(
       [this](const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) { bounce_off_membrane(p, out); });
 }
@@ -151,6 +153,19 @@ void CtcSystem::cell_forces(const Eigen::Matrix3Xd& wrapped, Eigen::Matrix3Xd& f
   Eigen::Matrix3Xd fr = Eigen::Matrix3Xd::Zero(3, r.cols());
   bonds_->add_forces(r, fr);
   for (std::size_t k = 0; k < receptors_.size(); ++k) f.col(receptors_[k]) += fr.col(static_cast<Eigen::Index>(k));
+}
+
+double CtcSystem::cell_force_frequency(const Eigen::Matrix3Xd& wrapped) const {
+  const Eigen::Matrix3Xd x = unwrapped(wrapped);
+  Eigen::VectorXd rows = Eigen::VectorXd::Zero(x.cols());
+  membrane_->add_stiffness_bound(x, rows);
+  if (bonds_) {
+    // A bond's Hessian block at its receptor, K_s n n^T + (T/l)(I - n n^T) with |T|/l <= K_s
+    // (l >= l_b0 / 2 in practice), the ligand fixed: rows gain at most 2 sqrt3 K_s.
+    const double bond = 2.0 * std::sqrt(3.0) * p_.bonds.spring_constant;
+    for (const adhesion::Bond& b : bonds_->bonds()) rows[receptors_[b.receptor]] += bond;
+  }
+  return std::sqrt(rows.maxCoeff() / sim_->parameters().mass);
 }
 
 // Plasma that entered the cell or cytoplasm that left it is mirrored through the membrane's

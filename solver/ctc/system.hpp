@@ -77,6 +77,8 @@ private:
   Eigen::Matrix3Xd unwrapped_vertices(const dpd::Particles& p, const std::vector<std::uint32_t>& index) const;
   // The membrane's and the bonds' forces on the vertices (sub-cycled: dpd::Simulation::set_fast_forces).
   void cell_forces(const Eigen::Matrix3Xd& wrapped, Eigen::Matrix3Xd& f);
+  // An upper bound of the highest frequency of those forces (springs and bonds) at wrapped.
+  double cell_force_frequency(const Eigen::Matrix3Xd& wrapped) const;
   Eigen::Matrix3Xd unwrapped(const Eigen::Matrix3Xd& wrapped) const;
   void bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out);
   Vec3 to_thesis(const Vec3& box_position) const { return box_position - origin_; }

@@ -93,7 +93,7 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
 
   io::CsvWriter series(directory / "series.csv",
                        {"time", "x", "y", "z", "vx", "vy", "vz", "speed", "travelled", "axis_offset", "bonds", "area",
-                        "volume", "area_ratio", "volume_ratio", "leaks"});
+                        "volume", "area_ratio", "volume_ratio", "leaks", "substeps"});
   io::CsvWriter events(directory / "bond_events.csv",
                        {"time", "formed", "receptor", "ligand", "ligand_x", "ligand_y", "ligand_z", "ligand_arclength"});
   io::CsvWriter leak_rows(directory / "leaks.csv",
@@ -108,6 +108,8 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   std::map<int, long> steps_with;  // bond number -> steps
   std::vector<double> formation_arclengths;
   double bond_steps = 0;
+  double substep_sum = 0;
+  int interval_substeps = 0;  // the most membrane sub-steps a step took since the last sample
 
   const auto sample = [&](const CellState& c) {
     const double offset = system.axis_offset(c.centre);
@@ -121,7 +123,8 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
     }
     series.row({system.time(), c.centre.x(), c.centre.y(), c.centre.z(), c.velocity.x(), c.velocity.y(), c.velocity.z(),
                 c.velocity.norm(), c.travelled, offset, double(bonds), c.area, c.volume, c.area / initial.area,
-                c.volume / initial.volume, double(leaks)});
+                c.volume / initial.volume, double(leaks), double(interval_substeps)});
+    interval_substeps = 0;
     out.max_area_expansion = std::max(out.max_area_expansion, c.area / initial.area - 1.0);
     out.min_volume_ratio = std::min(out.min_volume_ratio, c.volume / initial.volume);
     out.max_leaks = std::max(out.max_leaks, leaks);
@@ -140,6 +143,10 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   try {
     for (long n = 1; n <= max_steps; ++n) {
       system.step();
+      const int substeps = system.fluid().last_fast_substeps();
+      interval_substeps = std::max(interval_substeps, substeps);
+      substep_sum += substeps;
+      out.max_substeps = std::max(out.max_substeps, substeps);
       if (system.adhesion()) {
         const int b = system.bonds().bond_count();
         ++steps_with[b];
@@ -179,6 +186,7 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   out.transit_time = system.time();
   out.mean_speed = c.travelled / out.transit_time;
   out.mean_bonds = bond_steps / double(out.steps);
+  out.mean_substeps = substep_sum / double(out.steps);
   out.bonds_formed = static_cast<long>(formation_arclengths.size());
   formation_sites(formation_arclengths, system.vessel().centreline_length(), out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -188,11 +196,12 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   io::CsvWriter summary(directory / "summary.csv",
                         {"finished", "transit_time", "mean_speed", "mean_bonds", "max_bonds", "bonds_formed",
                          "formation_sites", "hotspot_arclength", "max_area_expansion", "min_volume_ratio", "max_leaks",
-                         "max_height", "max_axis_offset", "steps", "particles", "seconds"});
+                         "max_height", "max_axis_offset", "steps", "particles", "seconds", "mean_substeps",
+                         "max_substeps"});
   summary.row({double(out.finished), out.transit_time, out.mean_speed, out.mean_bonds, double(out.max_bonds),
                double(out.bonds_formed), double(out.formation_sites), out.hotspot_arclength, out.max_area_expansion,
                out.min_volume_ratio, double(out.max_leaks), out.max_height, out.max_axis_offset, double(out.steps),
-               double(out.particles), out.seconds});
+               double(out.particles), out.seconds, out.mean_substeps, double(out.max_substeps)});
   if (interrupted)
     throw core::Interrupted("ctc: interrupted by a signal at t = " + std::to_string(out.transit_time) + " (" +
                             std::to_string(out.steps) + " steps): summary.csv and the series up to there are written");

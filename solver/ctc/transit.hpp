@@ -36,6 +36,8 @@ struct TransitSummary {
   double max_height = 0;           // max centre height z above O
   double max_axis_offset = 0;      // max distance of the centre from the centreline
   double seconds = 0;              // wall time
+  double mean_substeps = 0;        // membrane sub-steps per DPD step (adaptive: CellParameters)
+  int max_substeps = 0;
   long steps = 0;
   std::size_t particles = 0;
 };

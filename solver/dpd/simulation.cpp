@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "dpd/pair_kernel.hpp"
 #include "dpd/pair_random.hpp"
@@ -59,8 +60,20 @@ void Simulation::set_specular_types(const std::vector<int>& types) {
 }
 
 void Simulation::set_fast_forces(std::vector<std::uint32_t> ids, int substeps, FastForces fast) {
-  if (substeps < 1) throw std::invalid_argument("dpd: fast-force substeps " + std::to_string(substeps) + " < 1");
+  set_fast_forces(std::move(ids), AdaptiveSubsteps{substeps, substeps, 0.1}, std::move(fast), {});
+}
+
+void Simulation::set_fast_forces(std::vector<std::uint32_t> ids, AdaptiveSubsteps substeps, FastForces fast,
+                                 FastFrequency frequency) {
+  if (substeps.minimum < 1)
+    throw std::invalid_argument("dpd: fast-force substeps " + std::to_string(substeps.minimum) + " < 1");
+  if (substeps.maximum < substeps.minimum)
+    throw std::invalid_argument("dpd: most fast-force substeps " + std::to_string(substeps.maximum) +
+                                " below the least, " + std::to_string(substeps.minimum));
+  if (!(substeps.phase > 0.0))
+    throw std::invalid_argument("dpd: fast-force phase per substep " + std::to_string(substeps.phase) + " <= 0");
   fast_ids_ = std::move(ids), fast_substeps_ = substeps, fast_hook_ = std::move(fast);
+  fast_frequency_ = std::move(frequency);
   fast_forces_current_ = false;
   locate_fast_particles();
 }
@@ -86,27 +99,56 @@ void Simulation::compute_fast_forces() {
   fast_forces_current_ = true;
 }
 
-// Slow half kick, `substeps` fast velocity-Verlet steps, then (as for every particle) the
+int Simulation::fast_substeps_for_step() const {
+  const AdaptiveSubsteps& a = fast_substeps_;
+  if (!fast_frequency_ || a.maximum == a.minimum) return a.minimum;
+  const double n = std::ceil(fast_frequency_(fast_x_) * params_.dt / a.phase);
+  return n >= a.maximum ? a.maximum : std::max(a.minimum, static_cast<int>(n));
+}
+
+// `substeps` velocity-Verlet steps of dt/substeps under the fast forces, from the positions
+// `start` and the half-kicked velocities `v_start`, whose fast forces fast_f_ holds.
+void Simulation::integrate_fast(int substeps, const Eigen::Matrix3Xd& start, const Eigen::Matrix3Xd& v_start,
+                                Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v) {
+  const double h = params_.dt / substeps, im = 1.0 / params_.mass;
+  x = start, v = v_start;
+  for (int sub = 0; sub < substeps; ++sub) {
+    v += 0.5 * h * im * fast_f_;
+    x += h * v;
+    for (Eigen::Index k = 0; k < x.cols(); ++k) p_.set_position(fast_index_[k], box_.wrap(x.col(k)));
+    compute_fast_forces();
+    v += 0.5 * h * im * fast_f_;
+  }
+}
+
+// Slow half kick, the fast velocity-Verlet sub-steps, then (as for every particle) the
 // velocity is left at v(t) + dt/2 a_slow(t) + fast impulses, which finish_velocities()
 // completes with the slow half kick at t + dt; the predicted velocity is that velocity.
 void Simulation::advance_fast_particles() {
   if (!fast_forces_current_) compute_fast_forces();
-  const double dt = params_.dt, h = dt / fast_substeps_, im = 1.0 / params_.mass;
+  const double dt = params_.dt, im = 1.0 / params_.mass;
   const auto n = static_cast<Eigen::Index>(fast_index_.size());
-  Eigen::Matrix3Xd v(3, n), start(3, n);
+  Eigen::Matrix3Xd v_start(3, n), start(3, n);
   for (Eigen::Index k = 0; k < n; ++k) {
     const std::size_t i = fast_index_[k];
     start.col(k) = p_.position(i);
-    v.col(k) = p_.velocity(i) + 0.5 * dt * im * p_.force(i);
+    v_start.col(k) = p_.velocity(i) + 0.5 * dt * im * p_.force(i);
   }
-  Eigen::Matrix3Xd x = start;
-  for (int sub = 0; sub < fast_substeps_; ++sub) {
-    v += 0.5 * h * im * fast_f_;
-    x += h * v;
-    for (Eigen::Index k = 0; k < n; ++k) p_.set_position(fast_index_[k], box_.wrap(x.col(k)));
-    compute_fast_forces();
-    v += 0.5 * h * im * fast_f_;
+  Eigen::Matrix3Xd x, v;
+  int substeps = fast_substeps_for_step();
+  for (;;) {
+    try {
+      integrate_fast(substeps, start, v_start, x, v);
+      break;
+    } catch (const std::domain_error&) {
+      if (substeps >= fast_substeps_.maximum) throw;
+      substeps = std::min(2 * substeps, fast_substeps_.maximum);  // redo the step, finer
+      for (Eigen::Index k = 0; k < n; ++k) p_.set_position(fast_index_[k], start.col(k));
+      compute_fast_forces();
+    }
   }
+  last_substeps_ = substeps;
+  most_substeps_ = std::max(most_substeps_, substeps);
   const bool track = std::isfinite(largest_move2_);
   bool reflected = false;
   size_wall_clearance();

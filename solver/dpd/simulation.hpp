@@ -49,6 +49,25 @@ public:
   // the box) and sets their forces. The rest of the fluid steps as before.
   using FastForces = std::function<void(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f)>;
   void set_fast_forces(std::vector<std::uint32_t> ids, int substeps, FastForces fast);
+  // The same with the number of sub-steps adapted to the fast forces at every step:
+  // `frequency` returns an upper bound of their highest angular frequency at the positions
+  // x (as `fast` gets them), and the step takes n = ceil(omega dt / phase) sub-steps,
+  // clamped to [minimum, maximum]. A step whose fast forces throw std::domain_error (a
+  // spring past its limit) is redone from its start with twice the sub-steps, up to
+  // maximum; at maximum the error propagates. A membrane then pays for its stiffest
+  // moments (a spring near l_max, where the WLC stiffness grows as (1 - x)^-3) only while
+  // they last.
+  struct AdaptiveSubsteps {
+    int minimum = 1;
+    int maximum = 1;
+    double phase = 0.1;  // omega h per sub-step (velocity Verlet is stable below 2)
+  };
+  using FastFrequency = std::function<double(const Eigen::Matrix3Xd& x)>;
+  void set_fast_forces(std::vector<std::uint32_t> ids, AdaptiveSubsteps substeps, FastForces fast,
+                       FastFrequency frequency);
+  // Sub-steps of the last step (after any retry), and the most any step took.
+  int last_fast_substeps() const { return last_substeps_; }
+  int most_fast_substeps() const { return most_substeps_; }
   // A moving impermeable surface (a cell membrane between plasma and cytoplasm): called
   // after every position update, before the forces, it lists the particles that crossed it
   // with their mirrored positions and the surface velocity there; each gets bounce-back
@@ -91,6 +110,9 @@ private:
   void locate_fast_particles();
   void compute_fast_forces();
   void advance_fast_particles();
+  int fast_substeps_for_step() const;
+  void integrate_fast(int substeps, const Eigen::Matrix3Xd& start, const Eigen::Matrix3Xd& v_start,
+                      Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v);
   void check_types() const;
 
   Box box_;
@@ -109,7 +131,9 @@ private:
   FastForces fast_hook_;
   std::vector<std::uint32_t> fast_ids_, fast_index_;  // ids, and their current indices
   std::vector<std::uint8_t> is_fast_;                 // [index]
-  int fast_substeps_ = 1;
+  AdaptiveSubsteps fast_substeps_;
+  FastFrequency fast_frequency_;  // empty: always fast_substeps_.minimum
+  int last_substeps_ = 0, most_substeps_ = 0;
   Eigen::Matrix3Xd fast_x_, fast_f_;
   bool fast_forces_current_ = false;
   bool fast_stale_ = true;  // indices to be looked up again (new or reordered particles)

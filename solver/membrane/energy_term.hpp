@@ -13,6 +13,12 @@ public:
   virtual std::string name() const = 0;
   // Adds F_i = -dE/dr_i to forces (one column per vertex) and returns E at x.
   virtual double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const = 0;
+  // Adds to rows[i] an upper bound of the absolute row sums of the energy's Hessian at
+  // the rows of vertex i (Gershgorin: the highest frequency of vertices of mass m is at
+  // most sqrt(max rows / m)); used to choose integration sub-steps. The default adds
+  // nothing: only the springs stiffen without bound (as l -> l_max), the other terms
+  // stay far softer at the Table 6.1 moduli.
+  virtual void add_stiffness_bound(const Eigen::Matrix3Xd& /*x*/, Eigen::VectorXd& /*rows*/) const {}
   // E at x (by add_forces into scratch: one formula for energy and force).
   double energy(const Eigen::Matrix3Xd& x) const {
     Eigen::Matrix3Xd scratch = Eigen::Matrix3Xd::Zero(3, x.cols());

@@ -28,6 +28,10 @@ double Membrane::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces)
   return energy;
 }
 
+void Membrane::add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const {
+  for (const auto& term : terms_) term->add_stiffness_bound(x, rows);
+}
+
 double Membrane::energy(const Eigen::Matrix3Xd& x) const {
   Eigen::Matrix3Xd scratch = Eigen::Matrix3Xd::Zero(3, x.cols());
   return add_forces(x, scratch);

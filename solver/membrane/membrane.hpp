@@ -28,6 +28,8 @@ public:
   // Adds the forces of every switched-on term to forces (3 x vertex_count) and returns E.
   double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const;
   double energy(const Eigen::Matrix3Xd& x) const;
+  // Adds every term's EnergyTerm::add_stiffness_bound to rows (one entry per vertex).
+  void add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const;
   std::vector<TermEnergy> energies(const Eigen::Matrix3Xd& x) const;
 
 private:

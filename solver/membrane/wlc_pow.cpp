@@ -56,6 +56,13 @@ double wlc_pow_energy(double l, double l_max, double persistence, double k_p, do
   return wlc + k_p * l * inverse_power(l, m) / (m - 1.0);
 }
 
+double wlc_pow_stiffness(double l, double l_max, double persistence, double k_p, double m,
+                         double kBT) {
+  check_extension(l, l_max);
+  const double s = 1.0 - l / l_max;
+  return kBT / (persistence * l_max) * (0.5 / (s * s * s) + 1.0) + m * k_p * inverse_power(l, m) / l;
+}
+
 double stress_free_power_coefficient(double l0, double x0, double persistence, double m,
                                      double kBT) {
   return std::pow(l0, m) * kBT / persistence * wlc_bracket(x0);
@@ -108,6 +115,18 @@ double WlcPowSprings::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& fo
 
 double WlcPowSprings::mean_rest_length() const {
   return std::accumulate(l0_.begin(), l0_.end(), 0.0) / static_cast<double>(l0_.size());
+}
+
+void WlcPowSprings::add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const {
+  const double kBT = parameters_.kBT, m = parameters_.exponent_m, bound = 2.0 * std::sqrt(3.0);
+  for (std::size_t s = 0; s < edges_.size(); ++s) {
+    const auto [i, j] = edges_[s];
+    const double l = (x.col(j) - x.col(i)).norm(), l_max = l0_[s] / parameters_.x0;
+    const double k = std::abs(wlc_pow_stiffness(l, l_max, p_[s], k_p_[s], m, kBT)) +
+                     std::abs(wlc_pow_tension(l, l_max, p_[s], k_p_[s], m, kBT)) / l;
+    rows[i] += bound * k;
+    rows[j] += bound * k;
+  }
 }
 
 double WlcPowSprings::largest_extension(const Eigen::Matrix3Xd& x) const {

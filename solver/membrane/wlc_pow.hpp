@@ -41,6 +41,9 @@ double wlc_pow_tension(double l, double l_max, double persistence, double k_p, d
                        double kBT);
 double wlc_pow_energy(double l, double l_max, double persistence, double k_p, double m,
                       double kBT);
+// d^2U/dl^2, the spring's axial stiffness (grows as (1 - x)^-3 towards l_max).
+double wlc_pow_stiffness(double l, double l_max, double persistence, double k_p, double m,
+                         double kBT);
 
 // k_p making the spring force vanish at l0 (F10, stress-free model).
 double stress_free_power_coefficient(double l0, double x0, double persistence, double m,
@@ -64,6 +67,9 @@ public:
 
   std::string name() const override { return "WLC-POW springs (eq. 85)"; }
   double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const override;
+  // A spring's Hessian block is K = T' n n^T + (T/l)(I - n n^T), +K on its two vertices'
+  // own rows and -K on their shared ones: each row gains at most 2 sqrt3 (|T'| + |T|/l).
+  void add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const override;
 
   int spring_count() const { return static_cast<int>(edges_.size()); }
   double rest_length(int spring) const { return l0_[spring]; }

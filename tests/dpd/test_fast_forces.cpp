@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "dpd/simulation.hpp"
 
@@ -71,4 +72,56 @@ TEST(FastForces, WithoutSubstepsTheSameSpringBlowsUp) {
   Simulation sim = dimer(k, dt, 1, a0);
   for (int n = 0; n < 50; ++n) sim.step();
   EXPECT_GT(std::abs(separation(sim)), 10.0 * a0);  // omega dt = 3: velocity Verlet is unstable
+}
+
+// Adaptive sub-steps: with the spring's frequency as the hook, the step takes
+// ceil(omega dt / phase) sub-steps and follows the exact oscillation as a fixed count would.
+TEST(FastForces, AdaptiveSubstepsFollowTheFrequency) {
+  const double k = 4.5e4, omega = std::sqrt(2.0 * k), dt = 0.01, a0 = 0.1;  // omega dt = 3
+  Simulation sim = dimer(k, dt, 1, a0);
+  const auto spring = [k](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) {
+    Eigen::Vector3d d = x.col(1) - x.col(0);
+    for (int a = 0; a < 3; ++a) d[a] -= 10.0 * std::nearbyint(d[a] / 10.0);
+    f.col(0) += k * d;
+    f.col(1) -= k * d;
+  };
+  sim.set_fast_forces({0, 1}, Simulation::AdaptiveSubsteps{1, 1000, 0.03}, spring,
+                      [omega](const Eigen::Matrix3Xd&) { return omega; });
+  double worst = 0.0;
+  for (int n = 1; n <= 50; ++n) {
+    sim.step();
+    worst = std::max(worst, std::abs(separation(sim) - a0 * std::cos(omega * n * dt)));
+  }
+  EXPECT_EQ(sim.last_fast_substeps(), 100);  // ceil(3 / 0.03)
+  EXPECT_LT(worst, 0.01 * a0);
+}
+
+// A step whose fast forces throw std::domain_error is redone from its start with twice
+// the sub-steps (here a failure injected at the 3rd force call, inside the first step's
+// 4 sub-steps): the step then equals one taken with 8 sub-steps from the start. At the
+// maximum the error reaches the caller.
+TEST(FastForces, AFailedStepIsRedoneWithMoreSubsteps) {
+  const double k = 4.5e4, dt = 0.01, a0 = 0.1;
+  const auto failing_spring = [k](int& calls) {
+    return [k, &calls](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) {
+      if (++calls == 3) throw std::domain_error("injected failure");
+      Eigen::Vector3d d = x.col(1) - x.col(0);
+      for (int a = 0; a < 3; ++a) d[a] -= 10.0 * std::nearbyint(d[a] / 10.0);
+      f.col(0) += k * d;
+      f.col(1) -= k * d;
+    };
+  };
+  int calls = 0;
+  Simulation sim = dimer(k, dt, 1, a0);
+  sim.set_fast_forces({0, 1}, Simulation::AdaptiveSubsteps{4, 64, 0.1}, failing_spring(calls), {});
+  sim.step();
+  EXPECT_EQ(sim.last_fast_substeps(), 8);
+  Simulation reference = dimer(k, dt, 8, a0);
+  reference.step();
+  EXPECT_NEAR(separation(sim), separation(reference), 1e-15);
+  EXPECT_NEAR(sim.particles().vx[0], reference.particles().vx[0], 1e-12);
+  int capped_calls = 0;
+  Simulation capped = dimer(k, dt, 1, a0);
+  capped.set_fast_forces({0, 1}, Simulation::AdaptiveSubsteps{4, 4, 0.1}, failing_spring(capped_calls), {});
+  EXPECT_THROW(capped.step(), std::domain_error);
 }
