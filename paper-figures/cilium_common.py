@@ -608,18 +608,19 @@ def write_report(cmp, csv_path, report_path, cases, missing, results_dir, script
     for section in dict.fromkeys(r["section"] for r in rows):
         text.append(f"## {section}\n\n" + markdown_table([r for r in rows if r["section"] == section]))
     text.append("## Wall time and cost\n\n" + cost_section(cases))
-    text.append(figure_index(os.path.join(results_dir, "figures")))
+    text.append(figure_index(os.path.join(results_dir, "figures"), os.path.join(shown_results, "figures")))
     os.makedirs(os.path.dirname(os.path.abspath(report_path)), exist_ok=True)
     with open(report_path, "w") as f:
         f.write("\n".join(text))
     print("wrote", report_path)
 
 
-def figure_index(folder):
+def figure_index(folder, shown=None):
+    """The figure list of a report; `shown`: the folder's name in the text (default: folder)."""
     names = sorted(f[:-4] for f in os.listdir(folder) if f.endswith(".png")) if os.path.isdir(folder) else []
     if not names:
         return "## Figures\n\nNone (no finished case).\n"
-    return ("## Figures\n\nIn `" + folder + "/` (PNG and PDF; the name starts with the thesis figure number): "
+    return ("## Figures\n\nIn `" + (shown or folder) + "/` (PNG and PDF; the name starts with the thesis figure number): "
             + ", ".join(f"`{n}`" for n in names) + ".\n")
 
 
