@@ -6,6 +6,7 @@ if(TARGET biofsi)
     add_test(NAME app.${group}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes.sh $<TARGET_FILE:biofsi>
                      ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${group})
-    set_tests_properties(app.${group} PROPERTIES LABELS unit TIMEOUT 60)
+    # 180 s: a group takes ~20 s alone, 60 s was exceeded beside two chapter-6 runs.
+    set_tests_properties(app.${group} PROPERTIES LABELS unit TIMEOUT 180)
   endforeach()
 endif()
