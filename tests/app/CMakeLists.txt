@@ -6,7 +6,7 @@ if(TARGET biofsi)
     add_test(NAME app.${group}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes.sh $<TARGET_FILE:biofsi>
                      ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${group})
-    # 180 s: a group takes ~20 s alone, 60 s was exceeded beside two chapter-6 runs.
+    # 180 s: beside three chapter-6 runs the cilium group passed 60 s (the others took up to 38 s).
     set_tests_properties(app.${group} PROPERTIES LABELS unit TIMEOUT 180)
   endforeach()
 endif()
