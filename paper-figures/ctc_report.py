@@ -1,6 +1,7 @@
 """Chapter 6 (paper-figures/chapter6.py): the markdown report (reproductions/chapter6/REPORT.md)."""
 import csv
 import glob
+import math
 import os
 
 
@@ -55,19 +56,26 @@ def choices_section():
     return parts
 
 
+def substeps_text(run):
+    """Membrane sub-steps per DPD step, mean / max ('-' for runs from before they were recorded)."""
+    mean, most = run.value("mean_substeps"), run.value("max_substeps")
+    return f"{fmt(mean)} / {fmt(most)}" if math.isfinite(mean) else "-"
+
+
 def runs_section(out, groups, expected_seeds, failed):
     parts = ["## Runs found", "",
-             "| case | seed | finished | transit time | steps | particles | wall s | dt | f | K_b | vessel |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| case | seed | finished | transit time | steps | particles | wall s | sub-steps mean / max | dt | f | K_b | vessel |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case, runs in groups.items():
         for r in runs:
             state = ("yes" if r.finished else "no (run.max_time reached)") if r.ended else "no summary.csv (not ended)"
             parts.append(f"| {case} | {r.seed} | {state} | {fmt(r.value('transit_time'))} | {fmt(r.value('steps'))} | "
-                         f"{fmt(r.value('particles'))} | {fmt(r.value('seconds'))} | {r.scene.get('fluid.dt', '?')} | "
+                         f"{fmt(r.value('particles'))} | {fmt(r.value('seconds'))} | "
+                         f"{substeps_text(r)} | {r.scene.get('fluid.dt', '?')} | "
                          f"{r.scene.get('flow.force_density', '?')} | {r.scene.get('cell.bending', '?')} | "
                          f"{r.scene.get('vessel.kind', '?')} |")
     if not any(groups.values()):
-        parts.append("| (none) | | | | | | | | | | |")
+        parts.append("| (none) | | | | | | | | | | | |")
     missing = [f"{c}_s{s}" for c in groups for s in expected_seeds if s not in {r.seed for r in groups[c]}]
     parts.append("")
     if missing:
