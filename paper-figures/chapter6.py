@@ -116,7 +116,10 @@ def probability_panel(ax, groups, cases, names, title):
     if not any(p.get(n, 0.0) > 0 for ps in probs.values() for p in ps for n in numbers):
         ax.text(0.5, 0.5, "no bond formed in any run shown", transform=ax.transAxes, ha="center", color="0.5")
     ax.set_ylim(bottom=0.0)
-    ax.set_xticks(numbers)
+    if len(numbers) <= 15:  # every bond number labelled; more would overlap
+        ax.set_xticks(numbers)
+    else:
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=12, integer=True))
     ax.set_xlabel("bond number")
     ax.set_ylabel("probability (fraction of steps)")
     ax.set_title(title, fontsize=9)
