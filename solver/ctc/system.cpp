@@ -160,9 +160,10 @@ double CtcSystem::cell_force_frequency(const Eigen::Matrix3Xd& wrapped) const {
   Eigen::VectorXd rows = Eigen::VectorXd::Zero(x.cols());
   membrane_->add_stiffness_bound(x, rows);
   if (bonds_) {
-    // A bond's Hessian block at its receptor, K_s n n^T + (T/l)(I - n n^T) with |T|/l <= K_s
-    // (l >= l_b0 / 2 in practice), the ligand fixed: rows gain at most 2 sqrt3 K_s.
-    const double bond = 2.0 * std::sqrt(3.0) * p_.bonds.spring_constant;
+    // A bond is a spring to a fixed ligand (one block, on the receptor's own rows), with
+    // axial stiffness K_s and transverse T/l <= K_s (l >= l_b0 / 2 in practice).
+    const double K_s = p_.bonds.spring_constant;
+    const double bond = membrane::spring_block_row_bound(K_s, K_s);
     for (const adhesion::Bond& b : bonds_->bonds()) rows[receptors_[b.receptor]] += bond;
   }
   return std::sqrt(rows.maxCoeff() / sim_->parameters().mass);

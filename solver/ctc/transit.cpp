@@ -146,7 +146,6 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
       const int substeps = system.fluid().last_fast_substeps();
       interval_substeps = std::max(interval_substeps, substeps);
       substep_sum += substeps;
-      out.max_substeps = std::max(out.max_substeps, substeps);
       if (system.adhesion()) {
         const int b = system.bonds().bond_count();
         ++steps_with[b];
@@ -187,6 +186,7 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   out.mean_speed = c.travelled / out.transit_time;
   out.mean_bonds = bond_steps / double(out.steps);
   out.mean_substeps = substep_sum / double(out.steps);
+  out.max_substeps = system.fluid().most_fast_substeps();
   out.bonds_formed = static_cast<long>(formation_arclengths.size());
   formation_sites(formation_arclengths, system.vessel().centreline_length(), out);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

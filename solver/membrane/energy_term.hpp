@@ -1,11 +1,20 @@
 #pragma once
 // One term of the membrane energy E{r_i} (eq. 84). The force on vertex i is
 // F_i = -dE/dr_i (eq. 83), the analytic gradient of the same energy.
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
 
 namespace biofsi::membrane {
+
+// The absolute row sums of a spring's Hessian block K = a n n^T + b (I - n n^T) (a the
+// axial stiffness dT/dl, b = T/l the transverse one, n a unit vector) are at most
+// sqrt3 (|a| + |b|); a spring between two free vertices puts +K on each one's own rows and
+// -K on the rows they share, so each of its vertices gains twice that (add_stiffness_bound).
+inline double spring_block_row_bound(double axial, double transverse) {
+  return std::sqrt(3.0) * (std::abs(axial) + std::abs(transverse));
+}
 
 class EnergyTerm {
 public:

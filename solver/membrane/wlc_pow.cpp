@@ -118,14 +118,14 @@ double WlcPowSprings::mean_rest_length() const {
 }
 
 void WlcPowSprings::add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const {
-  const double kBT = parameters_.kBT, m = parameters_.exponent_m, bound = 2.0 * std::sqrt(3.0);
+  const double kBT = parameters_.kBT, m = parameters_.exponent_m;
   for (std::size_t s = 0; s < edges_.size(); ++s) {
     const auto [i, j] = edges_[s];
     const double l = (x.col(j) - x.col(i)).norm(), l_max = l0_[s] / parameters_.x0;
-    const double k = std::abs(wlc_pow_stiffness(l, l_max, p_[s], k_p_[s], m, kBT)) +
-                     std::abs(wlc_pow_tension(l, l_max, p_[s], k_p_[s], m, kBT)) / l;
-    rows[i] += bound * k;
-    rows[j] += bound * k;
+    const double k = 2.0 * spring_block_row_bound(wlc_pow_stiffness(l, l_max, p_[s], k_p_[s], m, kBT),
+                                                  wlc_pow_tension(l, l_max, p_[s], k_p_[s], m, kBT) / l);
+    rows[i] += k;
+    rows[j] += k;
   }
 }
 

@@ -67,8 +67,7 @@ public:
 
   std::string name() const override { return "WLC-POW springs (eq. 85)"; }
   double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const override;
-  // A spring's Hessian block is K = T' n n^T + (T/l)(I - n n^T), +K on its two vertices'
-  // own rows and -K on their shared ones: each row gains at most 2 sqrt3 (|T'| + |T|/l).
+  // Each spring adds 2 spring_block_row_bound(T', T/l) to both of its vertices.
   void add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const override;
 
   int spring_count() const { return static_cast<int>(edges_.size()); }
