@@ -25,9 +25,9 @@ def read_rows(path):
         return list(csv.DictReader(handle))
 
 
-def copy_bandwidths(stream_rows):
-    """threads -> copy GB/s."""
-    return {int(r["threads"]): float(r["gbs"]) for r in stream_rows if r["kernel"] == "copy"}
+def roofline_bandwidths(stream_rows):
+    """threads -> in-place update GB/s, the roofline of the AA kernels (validation/bench/run.sh)."""
+    return {int(r["threads"]): float(r["gbs"]) for r in stream_rows if r["kernel"] == "update"}
 
 
 def series_label(code, threads):
@@ -56,7 +56,7 @@ def draw_panel(axis, rows, cells, bandwidths):
             roofline = bandwidths[threads] * 1e3 / BYTES_PER_UPDATE
             top = max(top, roofline)
             axis.axhline(roofline, color="k", linestyle=style, linewidth=1,
-                         label=f"roofline, {threads}-thread copy: {bandwidths[threads]:.1f} GB/s"
+                         label=f"roofline, {threads}-thread in-place update: {bandwidths[threads]:.1f} GB/s"
                                f" / {BYTES_PER_UPDATE} B = {roofline:.0f} MLUPS")
     axis.set_ylim(0, 1.45 * top)  # room for the legend above the bars
     axis.set_xticks(range(len(kernels)))
@@ -68,7 +68,7 @@ def draw_panel(axis, rows, cells, bandwidths):
 
 def main(out_dir):
     rows = read_rows(os.path.join(out_dir, "lbm.csv"))
-    bandwidths = copy_bandwidths(read_rows(os.path.join(out_dir, "stream.csv")))
+    bandwidths = roofline_bandwidths(read_rows(os.path.join(out_dir, "stream.csv")))
     sizes = sorted({int(r["cells"]) for r in rows}, reverse=True) or [0]
     width = max(6.0, 0.8 * len({r["kernel"] for r in rows}))
     figure, axes = plt.subplots(len(sizes), 1, figsize=(width, 4.5 * len(sizes)), squeeze=False)

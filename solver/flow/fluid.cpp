@@ -38,36 +38,55 @@ Populations gather(const lbm::LatticeStorage& st, std::ptrdiff_t n, int parity) 
 
 }  // namespace
 
-// Gathers W cells of a row starting at n into a block (and their force),
-// collides them, scatters the result.
+// The force density component a of W cells from cell n on (Forcing::field:
+// the IB force field), as a pack.
+template <class Var, int W>
+[[gnu::always_inline]] inline lbm::Pack<W> cells_force(const Fluid& fluid,
+                                                       const lbm::CollisionParams& p,
+                                                       std::ptrdiff_t n, int a) {
+  if constexpr (Var::forcing == lbm::Forcing::field)
+    return lbm::load_pack<W>(fluid.force_field(a).data() + n);
+  else if constexpr (Var::forcing == lbm::Forcing::uniform)
+    return lbm::broadcast<W>(p.force[std::size_t(a)]);
+  else
+    return lbm::Pack<W>{};
+}
+
+// W cells of a row starting at n. Newtonian BGK is fused: the populations are
+// read from the streams, collided and written back in one pass (bgk_update
+// keeps the AA pattern's in-place pairs safe); copying them through a block
+// made the kernel bound by L1 loads and stores rather than by memory. MRT and
+// power-law variants gather the block, collide, scatter.
 template <class Var, int W>
 inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n,
                          const lbm::CollisionParams& p) {
-  lbm::Block<W> b;
+  using P = lbm::Pack<W>;
+  const P Fx = cells_force<Var, W>(fluid, p, n, 0), Fy = cells_force<Var, W>(fluid, p, n, 1),
+          Fz = cells_force<Var, W>(fluid, p, n, 2);
+  if constexpr (Var::collision == lbm::Collision::bgk &&
+                Var::viscosity == lbm::Viscosity::newtonian) {
+    const auto get = [&](int i) { return lbm::load_pack<W>(s.in[i] + n); };
+    const auto put = [&](int i, const P& v) { lbm::store_pack<W>(s.out[i] + n, v); };
+    const lbm::Moments<P> m = lbm::moments_of<Var::forced, P>(get, Fx, Fy, Fz);
+    lbm::bgk_update<Var::forced, P>(get, put, m, lbm::broadcast<W>(1.0 / p.tau), Fx, Fy, Fz);
+  } else {
+    lbm::Block<W> b;
 #pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i)
-#pragma omp simd
-    for (int w = 0; w < W; ++w) b.f[i][w] = s.in[i][n + w];
-  if constexpr (Var::forcing == lbm::Forcing::field) {
-    for (int a = 0; a < 3; ++a)
-#pragma omp simd
-      for (int w = 0; w < W; ++w) b.force[a][w] = fluid.force_field(a)[std::size_t(n + w)];
-  } else if constexpr (Var::forcing == lbm::Forcing::uniform) {
-    for (int a = 0; a < 3; ++a)
-      for (int w = 0; w < W; ++w) b.force[a][w] = p.force[a];
+    for (int i = 0; i < Q; ++i) lbm::store_pack<W>(b.f[i], lbm::load_pack<W>(s.in[i] + n));
+    lbm::store_pack<W>(b.force[0], Fx), lbm::store_pack<W>(b.force[1], Fy);
+    lbm::store_pack<W>(b.force[2], Fz);
+    lbm::collide_block<Var>(b, p, fluid.power_law_tau());
+#pragma GCC unroll 19
+    for (int i = 0; i < Q; ++i) lbm::store_pack<W>(s.out[i] + n, lbm::load_pack<W>(b.f[i]));
   }
-  lbm::collide_block<Var>(b, p, fluid.power_law_tau());
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i)
-#pragma omp simd
-    for (int w = 0; w < W; ++w) s.out[i][n + w] = b.f[i][w];
 }
 
 // The stream-collide sweep of one compiled variant over the bulk region,
-// in blocks of 8 cells along x (vectorised across cells), then the tail.
+// in packs of native_pack_width cells along x (vectorised across cells), then
+// the tail cell by cell.
 template <class Var, int parity>
 void bulk_sweep(Fluid& fluid, const Fluid::Region& r) {
-  constexpr int W = 8;
+  constexpr int W = lbm::native_pack_width;
   const Streams s = streams(fluid.storage(), parity);
   const lbm::CollisionParams& p = fluid.setup().params;
   const auto& st = fluid.storage();

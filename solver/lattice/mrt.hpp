@@ -66,7 +66,11 @@ struct MrtRates {
 
   // The "magic" TRT-like choice Lambda = (1/s_nu - 1/2)(1/s_q - 1/2) = 3/16
   // puts the half-way bounce-back wall exactly half a cell out for any tau.
-  static double magic_s_q(double tau) { return 1.0 / (0.5 + (3.0 / 16.0) / (tau - 0.5)); }
+  // T: a double, or a pack of cells' values (lbm/pack.hpp).
+  template <class T>
+  static T magic_s_q(const T& tau) {
+    return 1.0 / (0.5 + (3.0 / 16.0) / (tau - 0.5));
+  }
 };
 
 // Shear moments (3pxx, pww, pxy, pyz, pxz) relaxed with 1/tau: rows 9, 11, 13, 14, 15.

@@ -4,12 +4,15 @@
 // (eq. 8-9, 17-18) or MRT (eq. 20-24) update with Guo forcing.
 // Everything the inner loop does not need is removed at compile time.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "lattice/d3q19.hpp"
 #include "lattice/equilibrium.hpp"
 #include "lattice/mrt.hpp"
+#include "lattice/sparse_terms.hpp"
 #include "lbm/model.hpp"
+#include "lbm/pack.hpp"
 #include "lbm/power_law_tau.hpp"
 
 namespace biofsi::lbm {
@@ -24,28 +27,61 @@ struct Variant {
   static constexpr bool forced = F != Forcing::none;
 };
 
+// The nine pairs (i, opposite i) of moving directions, by their first member.
+inline constexpr std::array<int, 9> pair_first = [] {
+  std::array<int, 9> first{};
+  int k = 0;
+  for (int i = 1; i < Q; ++i)
+    if (i < lattice::opposite[i]) first[std::size_t(k++)] = i;
+  return first;
+}();
+
 struct CellMoments {
   double rho;
   double u[3];  // half-force corrected velocity (eq. 19)
 };
 
+// Density and half-force velocity of one cell, or of a pack of cells
+// (T = Pack<W>, pack.hpp).
+template <class T>
+struct Moments {
+  T rho, ux, uy, uz;
+};
+
+// Moments (eq. 19) with f_i read through get(i), a T. Summed over the pairs
+// (i, opposite i), f_i + f_o into rho and f_i - f_o into j, in two interleaved
+// partial sums: a single running sum is a chain of dependent adds, whose
+// latency bounded the kernel.
+template <bool forced, class T, class Get>
+[[gnu::always_inline]] inline Moments<T> moments_of(Get get, const T& Fx, const T& Fy, const T& Fz) {
+  T rho[2] = {get(0), T{}}, jx[2]{}, jy[2]{}, jz[2]{};
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    const int i = pair_first[std::size_t(k)], h = k % 2;
+    const T fi = get(i), fo = get(lattice::opposite[i]);
+    const T sum = fi + fo, difference = fi - fo;
+    rho[h] += sum;
+    lattice::add_term(jx[h], lattice::c[i][0], difference);
+    lattice::add_term(jy[h], lattice::c[i][1], difference);
+    lattice::add_term(jz[h], lattice::c[i][2], difference);
+  }
+  T Jx = jx[0] + jx[1], Jy = jy[0] + jy[1], Jz = jz[0] + jz[1];
+  if constexpr (forced) {
+    Jx += 0.5 * Fx;
+    Jy += 0.5 * Fy;
+    Jz += 0.5 * Fz;
+  }
+  const T r = rho[0] + rho[1];
+  const T inv = 1.0 / r;
+  return {r, Jx * inv, Jy * inv, Jz * inv};
+}
+
 template <bool forced>
 inline CellMoments cell_moments(const double* f, const double* force) {
-  double rho = 0, jx = 0, jy = 0, jz = 0;
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) {
-    rho += f[i];
-    jx += lattice::c[i][0] * f[i];
-    jy += lattice::c[i][1] * f[i];
-    jz += lattice::c[i][2] * f[i];
-  }
-  if constexpr (forced) {
-    jx += 0.5 * force[0];
-    jy += 0.5 * force[1];
-    jz += 0.5 * force[2];
-  }
-  const double inv = 1.0 / rho;
-  return {rho, {jx * inv, jy * inv, jz * inv}};
+  const auto get = [&](int i) { return f[i]; };
+  const Moments<double> m = forced ? moments_of<true, double>(get, force[0], force[1], force[2])
+                                   : moments_of<false, double>(get, 0.0, 0.0, 0.0);
+  return {m.rho, {m.ux, m.uy, m.uz}};
 }
 
 // The collisions below work on a block of W cells at once, f[i][w]: every
@@ -64,34 +100,34 @@ struct BlockMoments {
 };
 
 // The forcing-corrected non-equilibrium second moment (ERRATA eq. 112/113) of
-// cell w of a block: Pi = sum_i c_i c_i (f_i - f_i^eq) + (u F + F u)/2
-// = -2 rho cs2 tau S, returned as its traceless part, xx yy zz xy yz xz.
-template <bool forced, int W>
-[[gnu::always_inline]] inline void noneq_stress_of(const Block<W>& b, const BlockMoments<W>& m,
-                                                   int w, double pi[6]) {
-  const double ux = m.ux[w], uy = m.uy[w], uz = m.uz[w], rho = m.rho[w];
-  const double uu = 1.5 * (ux * ux + uy * uy + uz * uz);
-  for (int k = 0; k < 6; ++k) pi[k] = 0;
+// a cell or a pack of cells (T), f_i read through get(i):
+// Pi = sum_i c_i c_i (f_i - f_i^eq) + (u F + F u)/2 = -2 rho cs2 tau S,
+// returned as its traceless part, xx yy zz xy yz xz.
+template <bool forced, class T, class Get>
+[[gnu::always_inline]] inline void noneq_stress(Get get, const Moments<T>& m, const T& Fx,
+                                                const T& Fy, const T& Fz, T pi[6]) {
+  const T ux = m.ux, uy = m.uy, uz = m.uz, rho = m.rho;
+  const T uu = 1.5 * (ux * ux + uy * uy + uz * uz);
+  for (int k = 0; k < 6; ++k) pi[k] = T{};
 #pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) {
     const auto& c = lattice::c[i];
-    const double cu = c[0] * ux + c[1] * uy + c[2] * uz;
-    const double fneq = b.f[i][w] - lattice::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - uu);
-    pi[0] += c[0] * c[0] * fneq;
-    pi[1] += c[1] * c[1] * fneq;
-    pi[2] += c[2] * c[2] * fneq;
-    pi[3] += c[0] * c[1] * fneq;
-    pi[4] += c[1] * c[2] * fneq;
-    pi[5] += c[0] * c[2] * fneq;
+    const T cu = lattice::dot_c(i, ux, uy, uz);
+    const T fneq = get(i) - lattice::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - uu);
+    lattice::add_term(pi[0], c[0] * c[0], fneq);
+    lattice::add_term(pi[1], c[1] * c[1], fneq);
+    lattice::add_term(pi[2], c[2] * c[2], fneq);
+    lattice::add_term(pi[3], c[0] * c[1], fneq);
+    lattice::add_term(pi[4], c[1] * c[2], fneq);
+    lattice::add_term(pi[5], c[0] * c[2], fneq);
   }
   if constexpr (forced) {
-    const double Fx = b.force[0][w], Fy = b.force[1][w], Fz = b.force[2][w];
     pi[0] += ux * Fx, pi[1] += uy * Fy, pi[2] += uz * Fz;
     pi[3] += 0.5 * (ux * Fy + uy * Fx);
     pi[4] += 0.5 * (uy * Fz + uz * Fy);
     pi[5] += 0.5 * (ux * Fz + uz * Fx);
   }
-  const double trace = (pi[0] + pi[1] + pi[2]) / 3.0;
+  const T trace = (pi[0] + pi[1] + pi[2]) / 3.0;
   pi[0] -= trace, pi[1] -= trace, pi[2] -= trace;
 }
 
@@ -99,11 +135,9 @@ template <bool forced, int W>
 template <bool forced>
 inline void corrected_noneq_stress(const double* f, const CellMoments& m, const double* force,
                                    double pi[6]) {
-  Block<1> b;
-  for (int i = 0; i < Q; ++i) b.f[i][0] = f[i];
-  for (int a = 0; a < 3; ++a) b.force[a][0] = forced ? force[a] : 0.0;
-  const BlockMoments<1> bm{{m.rho}, {m.u[0]}, {m.u[1]}, {m.u[2]}};
-  noneq_stress_of<forced>(b, bm, 0, pi);
+  const Moments<double> md{m.rho, m.u[0], m.u[1], m.u[2]};
+  noneq_stress<forced, double>([&](int i) { return f[i]; }, md, forced ? force[0] : 0.0,
+                               forced ? force[1] : 0.0, forced ? force[2] : 0.0, pi);
 }
 
 // sqrt(2 Pi:Pi) / (2 rho cs2): the shear rate times tau, since gammadot =
@@ -114,28 +148,23 @@ inline double shear_rate_times_tau(const double pi[6], double rho) {
   return std::sqrt(2.0 * pp) / (2.0 * rho * lattice::cs2);
 }
 
+// The rows of a block as packs.
+template <int W>
+[[gnu::always_inline]] inline Pack<W> force_pack(const Block<W>& b, int a) {
+  return load_pack<W>(b.force[a]);
+}
+
 template <bool forced, int W>
 inline BlockMoments<W> block_moments(const Block<W>& b) {
-  BlockMoments<W> m;
-#pragma omp simd
-  for (int w = 0; w < W; ++w) {
-    double rho = 0, jx = 0, jy = 0, jz = 0;
-#pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) {
-      rho += b.f[i][w];
-      jx += lattice::c[i][0] * b.f[i][w];
-      jy += lattice::c[i][1] * b.f[i][w];
-      jz += lattice::c[i][2] * b.f[i][w];
-    }
-    if constexpr (forced) {
-      jx += 0.5 * b.force[0][w];
-      jy += 0.5 * b.force[1][w];
-      jz += 0.5 * b.force[2][w];
-    }
-    const double inv = 1.0 / rho;
-    m.rho[w] = rho, m.ux[w] = jx * inv, m.uy[w] = jy * inv, m.uz[w] = jz * inv;
-  }
-  return m;
+  using P = Pack<W>;
+  const P zero{};
+  const auto get = [&](int i) { return load_pack<W>(b.f[i]); };
+  const Moments<P> m = forced ? moments_of<true, P>(get, force_pack(b, 0), force_pack(b, 1), force_pack(b, 2))
+                              : moments_of<false, P>(get, zero, zero, zero);
+  BlockMoments<W> bm;
+  store_pack<W>(bm.rho, m.rho), store_pack<W>(bm.ux, m.ux);
+  store_pack<W>(bm.uy, m.uy), store_pack<W>(bm.uz, m.uz);
+  return bm;
 }
 
 // Local tau of every cell of a block. Power-law: the forcing-corrected
@@ -146,44 +175,82 @@ inline void block_tau(const Block<W>& b, const BlockMoments<W>& m, const Collisi
   if constexpr (Var::viscosity == Viscosity::newtonian) {
     for (int w = 0; w < W; ++w) tau[w] = p.tau;
   } else {
-    double P[W];
-#pragma omp simd
+    using Pk = Pack<W>;
+    const Moments<Pk> mp{load_pack<W>(m.rho), load_pack<W>(m.ux), load_pack<W>(m.uy),
+                         load_pack<W>(m.uz)};
+    const Pk zero{};
+    Pk pi_pack[6];
+    noneq_stress<Var::forced, Pk>([&](int i) { return load_pack<W>(b.f[i]); }, mp,
+                                  Var::forced ? force_pack(b, 0) : zero,
+                                  Var::forced ? force_pack(b, 1) : zero,
+                                  Var::forced ? force_pack(b, 2) : zero, pi_pack);
+    double pi[6][W], P[W];
+    for (int k = 0; k < 6; ++k) store_pack<W>(pi[k], pi_pack[k]);
     for (int w = 0; w < W; ++w) {
-      double pi[6];
-      noneq_stress_of<Var::forced>(b, m, w, pi);
-      P[w] = shear_rate_times_tau(pi, m.rho[w]);
+      const double pi_w[6] = {pi[0][w], pi[1][w], pi[2][w], pi[3][w], pi[4][w], pi[5][w]};
+      P[w] = shear_rate_times_tau(pi_w, m.rho[w]);
     }
     for (int w = 0; w < W; ++w) tau[w] = power_law_tau(P[w]);
   }
 }
 
-// BGK with Guo forcing (eq. 17-18):
+// BGK with Guo forcing (eq. 17-18) of one cell or a pack of cells (T):
 // f_i <- f_i - (f_i - f_i^eq)/tau + (1 - 1/(2 tau)) w_i [3(c_i - u) + 9 (c_i.u) c_i].F
+// f_i is read through get(i) and the result written through put(i, value).
+// A pair (i, opposite i) is read before either member is written, so put may
+// overwrite the slot get reads for the opposite direction: the AA pattern's
+// in-place update (lattice_storage.hpp). The pair also shares the even part of
+// f^eq: f^eq_(i, opp i) = w_i rho (1 + 4.5 (c_i.u)^2 - 1.5 u.u) +- 3 w_i rho c_i.u.
+template <bool forced, class T, class Get, class Put>
+[[gnu::always_inline]] inline void bgk_update(Get get, Put put, const Moments<T>& m, const T& omega,
+                                              const T& Fx, const T& Fy, const T& Fz) {
+  const T ux = m.ux, uy = m.uy, uz = m.uz, rho = m.rho;
+  const T uu = 1.5 * (ux * ux + uy * uy + uz * uz);
+  T uF{}, guo{};
+  if constexpr (forced) {
+    uF = ux * Fx + uy * Fy + uz * Fz;
+    guo = 1.0 - 0.5 * omega;
+  }
+  {
+    const T f0 = get(0);
+    T out = f0 + omega * (lattice::w[0] * rho * (1.0 - uu) - f0);
+    if constexpr (forced) out -= guo * (lattice::w[0] * 3.0) * uF;
+    put(0, out);
+  }
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    const int i = pair_first[std::size_t(k)], o = lattice::opposite[i];
+    const T fi = get(i), fo = get(o);
+    const T cu = lattice::dot_c(i, ux, uy, uz);
+    const T w_rho = lattice::w[i] * rho;
+    const T even = w_rho * (1.0 + 4.5 * cu * cu - uu);
+    const T odd = w_rho * (3.0 * cu);
+    T out_i = fi + omega * (even + odd - fi);
+    T out_o = fo + omega * (even - odd - fo);
+    if constexpr (forced) {
+      const T cF = lattice::dot_c(i, Fx, Fy, Fz);
+      const T guo_w = guo * lattice::w[i];
+      const T force_even = guo_w * (9.0 * cu * cF - 3.0 * uF);
+      const T force_odd = guo_w * (3.0 * cF);
+      out_i += force_even + force_odd;
+      out_o += force_even - force_odd;
+    }
+    put(i, out_i);
+    put(o, out_o);
+  }
+}
+
+// BGK on a block of cells with their local tau.
 template <bool forced, int W>
 [[gnu::always_inline]] inline void collide_bgk(Block<W>& b, const BlockMoments<W>& m, const double tau[W]) {
-#pragma omp simd
-  for (int w = 0; w < W; ++w) {
-    const double omega = 1.0 / tau[w];
-    const double ux = m.ux[w], uy = m.uy[w], uz = m.uz[w], rho = m.rho[w];
-    const double uu = 1.5 * (ux * ux + uy * uy + uz * uz);
-    double uF = 0, Fx = 0, Fy = 0, Fz = 0;
-    if constexpr (forced) {
-      Fx = b.force[0][w], Fy = b.force[1][w], Fz = b.force[2][w];
-      uF = ux * Fx + uy * Fy + uz * Fz;
-    }
-#pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) {
-      const auto& c = lattice::c[i];
-      const double cu = c[0] * ux + c[1] * uy + c[2] * uz;
-      const double feq = lattice::w[i] * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - uu);
-      double fi = b.f[i][w] + omega * (feq - b.f[i][w]);
-      if constexpr (forced) {
-        const double cF = c[0] * Fx + c[1] * Fy + c[2] * Fz;
-        fi += (1.0 - 0.5 * omega) * lattice::w[i] * (3.0 * (cF - uF) + 9.0 * cu * cF);
-      }
-      b.f[i][w] = fi;
-    }
-  }
+  using P = Pack<W>;
+  const Moments<P> mp{load_pack<W>(m.rho), load_pack<W>(m.ux), load_pack<W>(m.uy), load_pack<W>(m.uz)};
+  const P omega = 1.0 / load_pack<W>(tau);
+  const P zero{};
+  bgk_update<forced, P>([&](int i) { return load_pack<W>(b.f[i]); },
+                        [&](int i, const P& v) { store_pack<W>(b.f[i], v); }, mp, omega,
+                        forced ? force_pack(b, 0) : zero, forced ? force_pack(b, 1) : zero,
+                        forced ? force_pack(b, 2) : zero);
 }
 
 // MRT with forcing (eq. 20-24): f <- f + M^-1 [ -S (m - m^eq) + (I - S/2) M Fbar ].
@@ -193,90 +260,81 @@ template <bool forced, int W>
                         const CollisionParams& p) {
   using lattice::M;
   using lattice::M_inverse;
-  double dm[Q][W];
+  using P = Pack<W>;
+  // m = M f (only the nonzero entries of M: lattice/sparse_terms.hpp).
+  P dm[Q];
 #pragma GCC unroll 19
   for (int r = 0; r < Q; ++r) {
-#pragma omp simd
-    for (int w = 0; w < W; ++w) {
-      double s = 0;
+    P s{};
 #pragma GCC unroll 19
-      for (int i = 0; i < Q; ++i) s += M[r][i] * b.f[i][w];
-      dm[r][w] = s;
-    }
+    for (int i = 0; i < Q; ++i) lattice::add_term(s, M[r][i], load_pack<W>(b.f[i]));
+    dm[r] = s;
   }
   // Rates per cell: s_nu = 1/tau; "magic" relaxes every odd non-conserved
   // moment (q and m) at the rate that makes Lambda = 3/16, as a TRT would,
   // so the bounce-back wall is exactly half-way for any tau.
-  double s_nu[W], s_q[W], s_m[W];
-  for (int w = 0; w < W; ++w) s_nu[w] = 1.0 / tau[w];
-  if (p.mrt_magic) {
-    for (int w = 0; w < W; ++w) s_q[w] = s_m[w] = lattice::MrtRates::magic_s_q(tau[w]);
-  } else {
-    for (int w = 0; w < W; ++w) s_q[w] = p.mrt.s_q, s_m[w] = p.mrt.s_m;
-  }
+  const P tau_p = load_pack<W>(tau);
+  const P sn = 1.0 / tau_p;
+  P sq = broadcast<W>(p.mrt.s_q), sm = broadcast<W>(p.mrt.s_m);
+  if (p.mrt_magic) sq = sm = lattice::MrtRates::magic_s_q(tau_p);
   const double s_e = p.mrt.s_e, s_eps = p.mrt.s_eps, s_pi = p.mrt.s_pi;
-#pragma omp simd
-  for (int w = 0; w < W; ++w) {
-    const double rho = cm.rho[w];
-    const double jx = rho * cm.ux[w], jy = rho * cm.uy[w], jz = rho * cm.uz[w];
-    const double ir = 1.0 / rho;
-    const double jj = (jx * jx + jy * jy + jz * jz) * ir;
-    const double pxx3 = (2 * jx * jx - jy * jy - jz * jz) * ir;
-    const double pww = (jy * jy - jz * jz) * ir;
-    const double sq = s_q[w], sm = s_m[w], sn = s_nu[w];
-    // -S (m - m^eq), row by row (m^eq with 1/rho, ERRATA eq. 22).
-    dm[0][w] = 0;
-    dm[1][w] = -s_e * (dm[1][w] - (-11 * rho + 19 * jj));
-    dm[2][w] = -s_eps * (dm[2][w] - (3 * rho - 5.5 * jj));
-    dm[3][w] = -(dm[3][w] - jx);
-    dm[4][w] = -sq * (dm[4][w] + 2.0 / 3 * jx);
-    dm[5][w] = -(dm[5][w] - jy);
-    dm[6][w] = -sq * (dm[6][w] + 2.0 / 3 * jy);
-    dm[7][w] = -(dm[7][w] - jz);
-    dm[8][w] = -sq * (dm[8][w] + 2.0 / 3 * jz);
-    dm[9][w] = -sn * (dm[9][w] - pxx3);
-    dm[10][w] = -s_pi * (dm[10][w] + 0.5 * pxx3);
-    dm[11][w] = -sn * (dm[11][w] - pww);
-    dm[12][w] = -s_pi * (dm[12][w] + 0.5 * pww);
-    dm[13][w] = -sn * (dm[13][w] - jx * jy * ir);
-    dm[14][w] = -sn * (dm[14][w] - jy * jz * ir);
-    dm[15][w] = -sn * (dm[15][w] - jx * jz * ir);
-    dm[16][w] = -sm * dm[16][w];
-    dm[17][w] = -sm * dm[17][w];
-    dm[18][w] = -sm * dm[18][w];
-    if constexpr (forced) {
-      // + (I - S/2) M Fbar, M Fbar in moment space (ERRATA eq. 20/24).
-      const double ux = cm.ux[w], uy = cm.uy[w], uz = cm.uz[w];
-      const double Fx = b.force[0][w], Fy = b.force[1][w], Fz = b.force[2][w];
-      const double uF = ux * Fx + uy * Fy + uz * Fz;
-      const double p3 = 2 * (2 * ux * Fx - uy * Fy - uz * Fz);
-      const double pw = 2 * (uy * Fy - uz * Fz);
-      dm[1][w] += (1 - 0.5 * s_e) * 38 * uF;
-      dm[2][w] += (1 - 0.5 * s_eps) * -11 * uF;
-      dm[3][w] += 0.5 * Fx;
-      dm[4][w] += (1 - 0.5 * sq) * (-2.0 / 3 * Fx);
-      dm[5][w] += 0.5 * Fy;
-      dm[6][w] += (1 - 0.5 * sq) * (-2.0 / 3 * Fy);
-      dm[7][w] += 0.5 * Fz;
-      dm[8][w] += (1 - 0.5 * sq) * (-2.0 / 3 * Fz);
-      dm[9][w] += (1 - 0.5 * sn) * p3;
-      dm[10][w] += (1 - 0.5 * s_pi) * (-0.5 * p3);
-      dm[11][w] += (1 - 0.5 * sn) * pw;
-      dm[12][w] += (1 - 0.5 * s_pi) * (-0.5 * pw);
-      dm[13][w] += (1 - 0.5 * sn) * (ux * Fy + uy * Fx);
-      dm[14][w] += (1 - 0.5 * sn) * (uy * Fz + uz * Fy);
-      dm[15][w] += (1 - 0.5 * sn) * (ux * Fz + uz * Fx);
-    }
+  const P rho = load_pack<W>(cm.rho), ux = load_pack<W>(cm.ux), uy = load_pack<W>(cm.uy),
+          uz = load_pack<W>(cm.uz);
+  const P jx = rho * ux, jy = rho * uy, jz = rho * uz;
+  const P ir = 1.0 / rho;
+  const P jj = (jx * jx + jy * jy + jz * jz) * ir;
+  const P pxx3 = (2.0 * jx * jx - jy * jy - jz * jz) * ir;
+  const P pww = (jy * jy - jz * jz) * ir;
+  // -S (m - m^eq), row by row (m^eq with 1/rho, ERRATA eq. 22).
+  dm[0] = P{};
+  dm[1] = -s_e * (dm[1] - (-11.0 * rho + 19.0 * jj));
+  dm[2] = -s_eps * (dm[2] - (3.0 * rho - 5.5 * jj));
+  dm[3] = -(dm[3] - jx);
+  dm[4] = -sq * (dm[4] + 2.0 / 3 * jx);
+  dm[5] = -(dm[5] - jy);
+  dm[6] = -sq * (dm[6] + 2.0 / 3 * jy);
+  dm[7] = -(dm[7] - jz);
+  dm[8] = -sq * (dm[8] + 2.0 / 3 * jz);
+  dm[9] = -sn * (dm[9] - pxx3);
+  dm[10] = -s_pi * (dm[10] + 0.5 * pxx3);
+  dm[11] = -sn * (dm[11] - pww);
+  dm[12] = -s_pi * (dm[12] + 0.5 * pww);
+  dm[13] = -sn * (dm[13] - jx * jy * ir);
+  dm[14] = -sn * (dm[14] - jy * jz * ir);
+  dm[15] = -sn * (dm[15] - jx * jz * ir);
+  dm[16] = -sm * dm[16];
+  dm[17] = -sm * dm[17];
+  dm[18] = -sm * dm[18];
+  if constexpr (forced) {
+    // + (I - S/2) M Fbar, M Fbar in moment space (ERRATA eq. 20/24).
+    const P Fx = load_pack<W>(b.force[0]), Fy = load_pack<W>(b.force[1]),
+            Fz = load_pack<W>(b.force[2]);
+    const P uF = ux * Fx + uy * Fy + uz * Fz;
+    const P p3 = 2.0 * (2.0 * ux * Fx - uy * Fy - uz * Fz);
+    const P pw = 2.0 * (uy * Fy - uz * Fz);
+    dm[1] += (1 - 0.5 * s_e) * 38 * uF;
+    dm[2] += (1 - 0.5 * s_eps) * -11 * uF;
+    dm[3] += 0.5 * Fx;
+    dm[4] += (1.0 - 0.5 * sq) * (-2.0 / 3 * Fx);
+    dm[5] += 0.5 * Fy;
+    dm[6] += (1.0 - 0.5 * sq) * (-2.0 / 3 * Fy);
+    dm[7] += 0.5 * Fz;
+    dm[8] += (1.0 - 0.5 * sq) * (-2.0 / 3 * Fz);
+    dm[9] += (1.0 - 0.5 * sn) * p3;
+    dm[10] += (1 - 0.5 * s_pi) * (-0.5 * p3);
+    dm[11] += (1.0 - 0.5 * sn) * pw;
+    dm[12] += (1 - 0.5 * s_pi) * (-0.5 * pw);
+    dm[13] += (1.0 - 0.5 * sn) * (ux * Fy + uy * Fx);
+    dm[14] += (1.0 - 0.5 * sn) * (uy * Fz + uz * Fy);
+    dm[15] += (1.0 - 0.5 * sn) * (ux * Fz + uz * Fx);
   }
+  // f += M^-1 dm.
 #pragma GCC unroll 19
   for (int i = 0; i < Q; ++i) {
-#pragma omp simd
-    for (int w = 0; w < W; ++w) {
-      double d = 0;
+    P d{};
 #pragma GCC unroll 19
-      for (int r = 0; r < Q; ++r) d += M_inverse[i][r] * dm[r][w];
-      b.f[i][w] += d;
-    }
+    for (int r = 0; r < Q; ++r) lattice::add_term(d, M_inverse[i][r], dm[r]);
+    store_pack<W>(b.f[i], load_pack<W>(b.f[i]) + d);
   }
 }
 

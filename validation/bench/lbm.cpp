@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   opts.add_options()("help", "this text")("size", po::value(&size), "box edge (cells)")(
       "size2", po::value(&size2), "a second box edge (0 = none)")(
       "threads", po::value(&threads), "OpenMP threads")(
-      "bandwidth-gbs", po::value(&bandwidth), "measured copy bandwidth for the roofline (GB/s)")(
+      "bandwidth-gbs", po::value(&bandwidth), "measured in-place update bandwidth for the roofline (GB/s)")(
       "seconds", po::value(&seconds), "target seconds per repeat")(
       "only", po::value(&only), "run only the kernel with this name");
   po::variables_map vm;

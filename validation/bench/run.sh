@@ -60,13 +60,17 @@ if [[ -x $bench/biofsi_bench_stream ]]; then
 else
   note "biofsi_bench_stream not built ($bench/biofsi_bench_stream): no measured roofline"
 fi
-bandwidth=$(awk -F, '$1 == "copy" && $2 == 2 { print $3 }' "$out/stream.csv")
+# The roofline of an in-place (AA pattern) kernel is the in-place update bandwidth:
+# both read every line and write it back, with no write-allocate traffic. (Copy's
+# counted 16 B per element hide a third, write-allocate, 8 B: an AA kernel
+# measured against it could reach 1.5.)
+bandwidth=$(awk -F, '$1 == "update" && $2 == 2 { print $3 }' "$out/stream.csv")
 if [[ -z $bandwidth ]]; then
   bandwidth=$design_bandwidth
-  note "no 2-thread copy bandwidth measured: the roofline uses DESIGN.md's ${bandwidth} GB/s"
+  note "no 2-thread in-place bandwidth measured: the roofline uses DESIGN.md's ${bandwidth} GB/s"
   bandwidth_source="DESIGN.md (not measured)"
 else
-  bandwidth_source="measured 2-thread STREAM copy, ${STREAM_STATISTIC:-median} of 10"
+  bandwidth_source="measured 2-thread in-place update c[i] = 2 c[i] - 2, ${STREAM_STATISTIC:-median} of 10"
 fi
 
 # --- 2. LBM kernels: biofsi and Palabos ---------------------------------------------
@@ -116,10 +120,11 @@ column -t -s, "$out/lbm.csv" 2>/dev/null || cat "$out/lbm.csv"
 echo
 echo "Performance model: ${bytes_per_update} B per cell update (19 doubles read + 19 written, an"
 echo "in-place scheme; a two-lattice scheme with write-allocate moves 456 B). Roofline"
-echo "= copy bandwidth / ${bytes_per_update} B = ${bandwidth} GB/s / ${bytes_per_update} B =" \
+echo "= in-place bandwidth / ${bytes_per_update} B = ${bandwidth} GB/s / ${bytes_per_update} B =" \
      "$(awk -v b="$bandwidth" -v n="$bytes_per_update" 'BEGIN { printf "%.1f", b * 1e3 / n }') MLUPS"
-echo "(bandwidth: $bandwidth_source; STREAM convention, 16 B per copied element,"
-echo " write-allocate traffic not counted). Every code's fraction uses the same 304 B of"
+echo "(bandwidth: $bandwidth_source; 16 B per element, read and written back in place like"
+echo " the AA pattern, so no write-allocate on either side; copy and triad in stream.csv"
+echo " follow the STREAM convention and hide their write-allocate). Every code's fraction uses the same 304 B of"
 echo " useful data; Palabos's own traffic is larger: its Cell is 168 B (19 doubles, a"
 echo " dynamics pointer, a flag), read and written once per update = 336 B."
 echo "Machine load (others may be compiling): $(tr '\n' ';' < "$out/machine.txt")"

@@ -2,12 +2,16 @@
 // (issue 2, section 5; DESIGN.md "Performance model").
 //   copy : a[i] = b[i]            counted as 16 B per element (8 read + 8 written)
 //   triad: a[i] = b[i] + s c[i]   counted as 24 B per element (16 read + 8 written)
+//   update: c[i] = 2 c[i] - 2     counted as 16 B per element (8 read + 8 written back)
 // Bytes follow the STREAM convention: only the explicit loads and stores count,
 // not the write-allocate (read-for-ownership) load of a[i] that ordinary stores
-// cause. The LBM model (304 B per cell update = 19 doubles read + 19 written)
-// counts the same way, so MLUPS / (copy bandwidth / 304 B) is a consistent fraction.
+// cause, so copy and triad really move 24 and 32 B per element. The in-place
+// update has no write-allocate (every line it stores was just loaded), like the
+// LBM's AA pattern (304 B per cell update = 19 doubles read and written back in
+// place): `make bench` divides by the update bandwidth, the roofline of an
+// in-place kernel; against copy's counted bytes an AA kernel could reach 1.5.
 // Usage: biofsi_bench_stream [--threads T] [--elements N] [--repeats R] [--statistic median|best]
-// Prints (no header): copy,<threads>,<GB/s> and triad,<threads>,<GB/s>; details on stderr.
+// Prints (no header): <kernel>,<threads>,<GB/s> for copy, triad, update; details on stderr.
 #include <boost/program_options.hpp>
 #include <omp.h>
 
@@ -114,6 +118,14 @@ void triad(Arrays& x) {
     a[i] = b[i] + triad_scalar * c[i];
 }
 
+// In place: c = 2 stays 2 (the fixed point), whatever the number of runs.
+void update(Arrays& x) {
+  double* __restrict c = x.c.get();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < x.size; ++i)
+    c[i] = 2.0 * c[i] - c_value;
+}
+
 double copy_expected(std::ptrdiff_t i) {
   return b_value(i);
 }
@@ -121,22 +133,29 @@ double triad_expected(std::ptrdiff_t i) {
   return b_value(i) + triad_scalar * c_value;
 }
 
-// Largest |a[i] - expected(i)|: proves the timed loops ran and wrote what they should.
-double max_deviation(const Arrays& x, double (*expected)(std::ptrdiff_t)) {
-  double deviation = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : deviation)
-  for (std::ptrdiff_t i = 0; i < x.size; ++i) {
-    deviation = std::max(deviation, std::abs(x.a[i] - expected(i)));
-  }
-  return deviation;
+double update_expected(std::ptrdiff_t) {
+  return c_value;
 }
 
 struct Kernel {
   std::string name;
   void (*run)(Arrays&);
-  double (*expected)(std::ptrdiff_t); // a[i] after one run
+  double (*expected)(std::ptrdiff_t); // the written array's element i after the runs
   double bytes_per_element;
+  bool writes_c = false;               // the array written: c (update) or a
 };
+
+// Largest deviation of the written array from expected(i): proves the timed
+// loops ran and wrote what they should.
+double max_deviation(const Arrays& x, const Kernel& kernel) {
+  const double* written = kernel.writes_c ? x.c.get() : x.a.get();
+  double deviation = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : deviation)
+  for (std::ptrdiff_t i = 0; i < x.size; ++i) {
+    deviation = std::max(deviation, std::abs(written[i] - kernel.expected(i)));
+  }
+  return deviation;
+}
 
 std::vector<double> time_kernel(const Kernel& kernel, Arrays& arrays, int repeats) {
   kernel.run(arrays); // untimed: faults nothing new, but warms TLBs and the thread pool
@@ -162,10 +181,11 @@ int run(const Options& options) {
   omp_set_num_threads(options.threads);
   Arrays arrays(options.elements);
   const std::vector<Kernel> kernels{{"copy", copy, copy_expected, 16.0},
-                                    {"triad", triad, triad_expected, 24.0}};
+                                    {"triad", triad, triad_expected, 24.0},
+                                    {"update", update, update_expected, 16.0, true}};
   for (const Kernel& kernel : kernels) {
     const std::vector<double> gbs = time_kernel(kernel, arrays, options.repeats);
-    const double deviation = max_deviation(arrays, kernel.expected);
+    const double deviation = max_deviation(arrays, kernel);
     if (deviation != 0.0) {
       std::cerr << "biofsi_bench_stream: " << kernel.name << " wrote wrong values (max deviation "
                 << deviation << ")\n";
@@ -177,7 +197,8 @@ int run(const Options& options) {
     std::cerr << "# " << kernel.name << " threads=" << options.threads << " n=" << options.elements
               << ": GB/s median " << pick(gbs, "median") << " best " << *fastest << " worst "
               << *slowest << " over " << gbs.size() << " repetitions (" << kernel.bytes_per_element
-              << " B/element, write-allocate not counted)\n";
+              << " B/element" << (kernel.writes_c ? ", in place" : ", write-allocate not counted")
+              << ")\n";
   }
   return 0;
 }
