@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/huge_page_allocator.hpp"
 #include "lattice/d3q19.hpp"
 
 namespace biofsi::lbm {
@@ -60,7 +61,7 @@ private:
   Extent extent_;
   std::ptrdiff_t sx_, sy_, padded_;
   std::array<std::ptrdiff_t, Q> offset_;
-  std::vector<double> data_;
+  std::vector<double, core::HugePageAllocator<double>> data_;  // 2 MiB pages: 19 streams, few TLB misses
 };
 
 }  // namespace biofsi::lbm

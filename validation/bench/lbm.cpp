@@ -4,8 +4,16 @@
 // Bytes per update: 19 doubles read + 19 written = 304 B (AA pattern, in
 // place, no write-allocate since every written line was just read); the
 // force-field variant also reads 3 doubles (328 B).
-//   biofsi_bench_lbm --size N [--size2 M] --threads T --bandwidth-gbs B
+// The roofline is measured in the same process, paired with every timed
+// repeat: an in-place update (c = 2 c - 2, as biofsi_bench_stream's "update")
+// over a buffer as large as the lattice (and allocated as it is, with huge
+// pages), timed just before the repeat's steps.
+// The fraction is the median over the repeats of (kernel bytes/s) / (update
+// bytes/s), so the drift of a shared machine's memory bandwidth between runs
+// cancels; --bandwidth-gbs B replaces the paired measurement by a fixed B.
+//   biofsi_bench_lbm --size N [--size2 M] --threads T [--bandwidth-gbs B]
 // prints CSV rows: biofsi,<kernel>,double,<cells>,<threads>,<mlups>,<roofline_fraction>
+// and on stderr the paired bandwidth of each kernel.
 #include <omp.h>
 
 #include <algorithm>
@@ -15,6 +23,7 @@
 #include <iostream>
 #include <vector>
 
+#include "core/huge_page_allocator.hpp"
 #include "flow/fluid.hpp"
 
 using namespace biofsi;
@@ -36,7 +45,33 @@ std::string kernel_name(const Variant& v) {
   return s;
 }
 
-double measure_mlups(const Variant& v, int n, double seconds_target) {
+// The in-place update of biofsi_bench_stream over `buffer` (all 2.0: the fixed
+// point), in GB/s at 16 B per element.
+using Buffer = std::vector<double, core::HugePageAllocator<double>>;  // as the lattice's
+
+double inplace_update_gbs(Buffer& buffer) {
+  double* c = buffer.data();
+  const std::ptrdiff_t size = std::ptrdiff_t(buffer.size());
+  const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < size; ++i) c[i] = 2.0 * c[i] - 2.0;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return 16.0 * double(size) / seconds / 1e9;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t half = values.size() / 2;
+  return values.size() % 2 ? values[half] : 0.5 * (values[half - 1] + values[half]);
+}
+
+struct Measured {
+  double mlups;           // median of the repeats
+  double bandwidth_gbs;   // median paired in-place bandwidth
+  double fraction;        // median of the repeats' kernel/bandwidth ratios
+};
+
+Measured measure(const Variant& v, int n, double seconds_target, double fixed_bandwidth) {
   flow::FluidSetup s;
   s.extent = {n, n, n};
   s.collision = v.collision;
@@ -59,10 +94,21 @@ double measure_mlups(const Variant& v, int n, double seconds_target) {
   };
   const double t2 = time_steps(2);
   const int steps = std::max(2, int(seconds_target / std::max(t2 / 2, 1e-6)));
-  std::vector<double> rates;
-  for (int r = 0; r < 3; ++r) rates.push_back(double(n) * n * n * steps / time_steps(steps) / 1e6);
-  std::sort(rates.begin(), rates.end());
-  return rates[1];
+  const double bytes = v.forcing == lbm::Forcing::field ? 328.0 : 304.0;
+  // A buffer of the lattice's size, first touched by the threads that update it.
+  Buffer buffer(std::size_t(fluid.storage().padded_cells()) * lattice::Q);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(buffer.size()); ++i) buffer[std::size_t(i)] = 2.0;
+  inplace_update_gbs(buffer);  // warm-up
+  std::vector<double> rates, bandwidths, fractions;
+  for (int r = 0; r < 5; ++r) {
+    const double gbs = fixed_bandwidth > 0 ? fixed_bandwidth : inplace_update_gbs(buffer);
+    const double mlups = double(n) * n * n * steps / time_steps(steps) / 1e6;
+    rates.push_back(mlups);
+    bandwidths.push_back(gbs);
+    fractions.push_back(mlups * 1e6 * bytes / (gbs * 1e9));
+  }
+  return {median(rates), median(bandwidths), median(fractions)};
 }
 
 }  // namespace
@@ -75,7 +121,8 @@ int main(int argc, char** argv) {
   opts.add_options()("help", "this text")("size", po::value(&size), "box edge (cells)")(
       "size2", po::value(&size2), "a second box edge (0 = none)")(
       "threads", po::value(&threads), "OpenMP threads")(
-      "bandwidth-gbs", po::value(&bandwidth), "measured in-place update bandwidth for the roofline (GB/s)")(
+      "bandwidth-gbs", po::value(&bandwidth),
+      "a fixed roofline bandwidth (GB/s) instead of the paired in-place measurement")(
       "seconds", po::value(&seconds), "target seconds per repeat")(
       "only", po::value(&only), "run only the kernel with this name");
   po::variables_map vm;
@@ -100,12 +147,15 @@ int main(int argc, char** argv) {
     if (n <= 0) continue;
     for (const auto& v : variants) {
       if (!only.empty() && kernel_name(v) != only) continue;
-      const double mlups = measure_mlups(v, n, seconds);
-      const double bytes = v.forcing == lbm::Forcing::field ? 328.0 : 304.0;
-      const double fraction = bandwidth > 0 ? mlups * 1e6 * bytes / (bandwidth * 1e9) : 0.0;
+      const Measured m = measure(v, n, seconds, bandwidth);
       std::printf("biofsi,%s,double,%ld,%d,%.2f,%.3f\n", kernel_name(v).c_str(), long(n) * n * n,
-                  threads, mlups, fraction);
+                  threads, m.mlups, m.fraction);
       std::fflush(stdout);
+      std::fprintf(stderr,
+                   "# biofsi %s N=%d threads=%d: MLUPS median %.2f of 5; paired in-place "
+                   "bandwidth median %.2f GB/s%s; roofline fraction median %.3f\n",
+                   kernel_name(v).c_str(), n, threads, m.mlups, m.bandwidth_gbs,
+                   bandwidth > 0 ? " (fixed by --bandwidth-gbs)" : "", m.fraction);
     }
   }
   return 0;

@@ -81,8 +81,10 @@ lbm=$bench/biofsi_bench_lbm
 : > "$out/lbm.log"
 if [[ -x $lbm ]]; then
   for t in 1 2; do
+    # No --bandwidth-gbs: biofsi's fractions pair each timed repeat with an in-place
+    # update over a lattice-sized buffer in the same process (validation/bench/lbm.cpp).
     OMP_NUM_THREADS=$t "$lbm" --size "$size" --size2 "$size2" --threads "$t" \
-      --bandwidth-gbs "$bandwidth" >> "$rows" 2>> "$out/lbm.log" \
+      >> "$rows" 2>> "$out/lbm.log" \
       || fail "biofsi_bench_lbm --threads $t" lbm.log
   done
 else
@@ -124,7 +126,10 @@ echo "= in-place bandwidth / ${bytes_per_update} B = ${bandwidth} GB/s / ${bytes
      "$(awk -v b="$bandwidth" -v n="$bytes_per_update" 'BEGIN { printf "%.1f", b * 1e3 / n }') MLUPS"
 echo "(bandwidth: $bandwidth_source; 16 B per element, read and written back in place like"
 echo " the AA pattern, so no write-allocate on either side; copy and triad in stream.csv"
-echo " follow the STREAM convention and hide their write-allocate). Every code's fraction uses the same 304 B of"
+echo " follow the STREAM convention and hide their write-allocate). biofsi's rows pair every"
+echo " timed repeat with that update on a lattice-sized buffer in the same process (the median"
+echo " of the ratios: the bandwidth of this shared machine drifts by 20 % between runs; the"
+echo " paired bandwidths are in lbm.log); Palabos's rows use the bandwidth above. Every code's fraction uses the same 304 B of"
 echo " useful data; Palabos's own traffic is larger: its Cell is 168 B (19 doubles, a"
 echo " dynamics pointer, a flag), read and written once per update = 336 B."
 echo "Machine load (others may be compiling): $(tr '\n' ';' < "$out/machine.txt")"
