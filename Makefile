@@ -9,7 +9,7 @@ CASES    := $(notdir $(patsubst %/check.cpp,%,$(wildcard validation/*/check.cpp)
 
 .PHONY: deps build debug test validate bench stress demo figures clean \
         reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6 \
-        reproduce-chapter6-contact figures-chapter4 figures-chapter5 figures-chapter6
+        reproduce-chapter6-contact archive-chapter6 figures-chapter4 figures-chapter5 figures-chapter6
 
 deps:
 	@bash .ci/deps.sh
@@ -57,6 +57,11 @@ reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6: bui
 # The cell-wall contact model's effect on the bonds (reproductions/chapter6/contact).
 reproduce-chapter6-contact: build
 	bash reproductions/reproduce_sweep.sh 6 $(BUILD) $(PROFILE) contact
+
+# Copy the ended chapter 6 runs' tables into reproductions/chapter6/runs/$(PROFILE) (committed:
+# the report of a fresh clone keeps them; paper-figures/archive_ctc_runs.py).
+archive-chapter6:
+	$(PYTHON) paper-figures/archive_ctc_runs.py results/chapter6/$(PROFILE)
 
 # Redraw the figures, comparison table and report of a finished (or partial) sweep.
 figures-chapter4 figures-chapter5 figures-chapter6:

@@ -9,6 +9,8 @@ usage: /usr/bin/python3 paper-figures/chapter6.py OUT REPORT
   REPORT  the markdown report to (over)write, e.g. reproductions/chapter6/REPORT.md
 Writes OUT/figures/*.{png,pdf}, OUT/comparison.csv and REPORT. Any subset of the runs may be
 there (the sweep is resumable): missing cases become 'n/a (not run)' rows and empty panels.
+Runs OUT lacks are read from the committed archive reproductions/chapter6/runs/<profile of OUT>
+(paper-figures/archive_ctc_runs.py, make archive-chapter6), marked "from archive" in the report.
 This file draws the figures; ctc_runs.py reads the runs, ctc_compare.py builds the comparison
 table, ctc_report.py writes the report.
 """
@@ -22,7 +24,7 @@ from figure_io import save
 import matplotlib.pyplot as plt  # noqa: E402  (figure_io selected the Agg backend)
 from matplotlib.colors import to_rgb  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
-from ctc_runs import (failed_runs, COLOURS, HOTSPOT_BIN, LABELS, SPEED_BIN, bond_probability, case_names,
+from ctc_runs import (failed_runs, ARCHIVE_ROOT, COLOURS, HOTSPOT_BIN, LABELS, SPEED_BIN, bond_probability, case_names,
     centreline_length, draw_vessel, ended, find_runs, formation_clusters, period, segments, speed_profile,
     vessel_layout, with_series)
 from ctc_compare import comparison_rows, write_comparison
@@ -343,7 +345,7 @@ def main(argv):
     cases = case_names()
     if profile == "smoke":  # the smoke profile runs the first case only (reproduce_sweep.sh)
         cases = cases[:1]
-    groups = find_runs(out, case_names())
+    groups = find_runs(out, case_names(), os.path.join(ARCHIVE_ROOT, profile))
     groups = {c: runs for c, runs in groups.items() if c in cases or runs}
     rows = comparison_rows(groups, failed_runs(out))
     write_comparison(rows, os.path.join(out, "comparison.csv"))

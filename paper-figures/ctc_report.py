@@ -62,10 +62,16 @@ def substeps_text(run):
     return f"{fmt(mean)} / {fmt(most)}" if math.isfinite(mean) else "-"
 
 
+def source_text(run):
+    """Where a run's tables were read: the results folder, or the committed archive (ARCHIVE_ROOT)."""
+    where = "archive" if run.archived else "results"
+    return f"{where}, git {run.revision}"
+
+
 def runs_section(out, groups, expected_seeds, failed):
     parts = ["## Runs found", "",
-             "| case | seed | finished | transit time | steps | particles | wall s | sub-steps mean / max | dt | f | K_b | vessel |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| case | seed | finished | transit time | steps | particles | wall s | sub-steps mean / max | dt | f | K_b | vessel | from |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for case, runs in groups.items():
         for r in runs:
             state = ("yes" if r.finished else "no (run.max_time reached)") if r.ended else "no summary.csv (not ended)"
@@ -73,9 +79,9 @@ def runs_section(out, groups, expected_seeds, failed):
                          f"{fmt(r.value('particles'))} | {fmt(r.value('seconds'))} | "
                          f"{substeps_text(r)} | {r.scene.get('fluid.dt', '?')} | "
                          f"{r.scene.get('flow.force_density', '?')} | {r.scene.get('cell.bending', '?')} | "
-                         f"{r.scene.get('vessel.kind', '?')} |")
+                         f"{r.scene.get('vessel.kind', '?')} | {source_text(r)} |")
     if not any(groups.values()):
-        parts.append("| (none) | | | | | | | | | | | |")
+        parts.append("| (none) | | | | | | | | | | | | |")
     missing = [f"{c}_s{s}" for c in groups for s in expected_seeds if s not in {r.seed for r in groups[c]}]
     parts.append("")
     if missing:
@@ -87,6 +93,11 @@ def runs_section(out, groups, expected_seeds, failed):
         parts += [""] + failed_table(out, sorted(os.listdir(stopped)), "stopped",
                                      "Runs stopped by hand before they ended (OUT/stopped/<run>/; no summary.csv, "
                                      "so not in the table below; their partial series are drawn nowhere):")
+    if any(r.archived for runs in groups.values() for r in runs):
+        parts += ["", "'from archive': the run is not in the results folder; its tables were read from the committed "
+                  "copy in `reproductions/chapter6/runs/<profile>/` (`make archive-chapter6` writes it from a results "
+                  "folder; the revision is that of the program that made the run). Its membrane snapshots are not "
+                  "archived."]
     parts += ["", "Each run folder also holds membrane.pvd with membrane_NNNN.vtp (the membrane with its receptors "
               "and bonded vertices): open membrane.pvd in ParaView for the snapshots of Fig. 6.2 and 6.8b, which "
               "this script does not draw."]

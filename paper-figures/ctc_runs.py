@@ -1,6 +1,8 @@
 """Chapter 6 (paper-figures/chapter6.py): the run folders of the CTC sweep (reproductions/chapter6),
 read into Run objects, the vessel layout from a run's scene.ini, and the seed statistics."""
 import csv
+import gzip
+import json
 import math
 import os
 import re
@@ -16,6 +18,11 @@ CASES_FILE = os.path.join(ROOT, "reproductions", "chapter6", "cases.txt")
 SWEEP_CONF = os.path.join(ROOT, "reproductions", "chapter6", "sweep.conf")
 PARAMETERS_HPP = os.path.join(ROOT, "solver", "ctc", "parameters.hpp")
 VESSEL_HPP = os.path.join(ROOT, "solver", "geometry", "vessel.hpp")
+# Committed copies of finished runs' tables, one folder per profile (reproductions/chapter6/runs/README.md):
+# a report regenerated on a fresh clone still has them; a run in the results folder replaces its copy.
+ARCHIVE_ROOT = os.path.join(ROOT, "reproductions", "chapter6", "runs")
+ARCHIVED_TABLES = ["summary.csv", "series.csv", "bond_events.csv", "bond_histogram.csv"]
+ARCHIVED_FILES = ["scene.ini", "run.json"]
 
 DEFAULT_CASES = ["curved_f30", "straight_f30", "curved_f15", "curved_f45", "curved_f15_kb500"]
 LABELS = {"curved_f30": "curved, f = 30", "straight_f30": "straight, f = 30", "curved_f15": "curved, f = 15",
@@ -35,8 +42,11 @@ def read_table(path):
     """A CSV with a header line as {column: np.array}, or None when the file is missing or empty.
     Rows that do not parse (a line being written while a run goes) are skipped."""
     if not os.path.isfile(path):
-        return None
-    with open(path, newline="") as f:
+        if not os.path.isfile(path + ".gz"):
+            return None
+        path += ".gz"  # an archived table (ARCHIVE_ROOT)
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt", newline="") as f:
         reader = csv.reader(f)
         header = next(reader, None)
         if not header:
@@ -55,8 +65,8 @@ def read_table(path):
 class Run:
     """One run folder <case>_s<seed>."""
 
-    def __init__(self, folder, case, seed):
-        self.folder, self.case, self.seed = folder, case, seed
+    def __init__(self, folder, case, seed, archived=False):
+        self.folder, self.case, self.seed, self.archived = folder, case, seed, archived
         self.name = os.path.basename(folder)
         self.series = self._table("series.csv")
         self.events = self._table("bond_events.csv")
@@ -79,6 +89,15 @@ class Run:
 
     def value(self, key):
         return self.summary.get(key, math.nan) if self.ended else math.nan
+
+    @property
+    def revision(self):
+        """The git revision of the program that made the run (its run.json), '?' where unknown."""
+        try:
+            with open(os.path.join(self.folder, "run.json")) as f:
+                return json.load(f).get("git_revision", "?")
+        except (OSError, ValueError):
+            return "?"
 
     def param(self, key, default):
         try:
@@ -117,16 +136,28 @@ def profile_seeds(profile):
     return [int(s) for s in match.group(1).split()] if match else []
 
 
-def find_runs(out, cases):
-    """{case: [Run sorted by seed]} for the folders <case>_s<seed> of OUT."""
+def run_folders(folder):
+    """{name: (case, seed, path)} of the folders <case>_s<seed> in a folder."""
+    found = {}
+    if os.path.isdir(folder):
+        for entry in sorted(os.listdir(folder)):
+            match = re.fullmatch(r"(.+)_s(\d+)", entry)
+            path = os.path.join(folder, entry)
+            if match and os.path.isdir(path):
+                found[entry] = (match.group(1), int(match.group(2)), path)
+    return found
+
+
+def find_runs(out, cases, archive=None):
+    """{case: [Run sorted by seed]} for the folders <case>_s<seed> of OUT, and of ARCHIVE (committed
+    copies, ARCHIVE_ROOT/<profile>) for the runs OUT does not have."""
     groups = {c: [] for c in cases}
-    if not os.path.isdir(out):
-        return groups
-    for entry in sorted(os.listdir(out)):
-        match = re.fullmatch(r"(.+)_s(\d+)", entry)
-        folder = os.path.join(out, entry)
-        if match and match.group(1) in groups and os.path.isdir(folder):
-            groups[match.group(1)].append(Run(folder, match.group(1), int(match.group(2))))
+    fresh = run_folders(out)
+    kept = {name: where for name, where in run_folders(archive).items() if name not in fresh} if archive else {}
+    for runs, archived in ((fresh, False), (kept, True)):
+        for case, seed, path in runs.values():
+            if case in groups:
+                groups[case].append(Run(path, case, seed, archived))
     for runs in groups.values():
         runs.sort(key=lambda r: r.seed)
     return groups

@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""Copy the tables of a chapter 6 sweep's ended runs into the committed archive
+(make archive-chapter6 [PROFILE=quick]).
+
+usage: archive_ctc_runs.py OUT [ARCHIVE]
+  OUT      a results folder, e.g. results/chapter6/quick (one folder <case>_s<seed> per run)
+  ARCHIVE  default reproductions/chapter6/runs/<profile of OUT>
+
+Copies, for every run with a summary.csv: summary.csv, bond_events.csv, bond_histogram.csv,
+scene.ini, run.json and series.csv (gzipped, series.csv.gz). The membrane snapshots (VTK) stay
+behind. paper-figures/chapter6.py reads an archived run wherever the results folder lacks it, so
+the report of a fresh clone keeps the runs that took hours; a run's copy is replaced when it is
+archived again.
+"""
+import gzip
+import os
+import shutil
+import sys
+
+from ctc_runs import ARCHIVE_ROOT, ARCHIVED_FILES, ARCHIVED_TABLES, run_folders
+
+
+def archive_run(path, target):
+    os.makedirs(target, exist_ok=True)
+    for name in ARCHIVED_TABLES + ARCHIVED_FILES:
+        source = os.path.join(path, name)
+        for old in (os.path.join(target, name), os.path.join(target, name + ".gz")):
+            if os.path.exists(old):
+                os.remove(old)
+        if not os.path.isfile(source):
+            continue
+        if name == "series.csv":
+            with open(source, "rb") as f, gzip.GzipFile(os.path.join(target, name + ".gz"), "wb", mtime=0) as g:  # reproducible bytes
+                shutil.copyfileobj(f, g)
+        else:
+            shutil.copy2(source, os.path.join(target, name))
+
+
+def main(argv):
+    if len(argv) not in (2, 3):
+        sys.exit(__doc__)
+    out = argv[1]
+    archive = argv[2] if len(argv) == 3 else os.path.join(ARCHIVE_ROOT, os.path.basename(os.path.normpath(out)))
+    archived = []
+    for name, (_, _, path) in run_folders(out).items():
+        if os.path.isfile(os.path.join(path, "summary.csv")):
+            archive_run(path, os.path.join(archive, name))
+            archived.append(name)
+    print(f"archive_ctc_runs.py: {len(archived)} runs into {archive}: {', '.join(archived) or '(none ended)'}")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
