@@ -14,3 +14,14 @@ foreach(area core lattice units io lbm boundary flow analysis structure ibm cili
   biofsi_unit_tests(${area})
 endforeach()
 add_subdirectory(app)
+
+# The report scripts' own tests (paper-figures/), run with Debian's python3 (numpy, matplotlib).
+find_program(BIOFSI_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(BIOFSI_SYSTEM_PYTHON)
+  file(GLOB figure_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures/test_*.py)
+  foreach(test_file ${figure_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    add_test(NAME paper_figures.${name} COMMAND ${BIOFSI_SYSTEM_PYTHON} ${test_file})
+    set_tests_properties(paper_figures.${name} PROPERTIES LABELS unit TIMEOUT 120)
+  endforeach()
+endif()

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""CTest (label unit): the chapter 6 run archive (paper-figures/archive_ctc_runs.py) keeps every
+table a report reads, and ctc_runs.find_runs reads an archived run back unchanged, letting a run of
+the results folder win over its archived copy."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+FIGURES = os.path.join(os.path.dirname(os.path.dirname(HERE)), "paper-figures")
+sys.path.insert(0, FIGURES)
+
+import ctc_runs  # noqa: E402
+
+
+def write_run(folder, seed, transit_time):
+    """A run folder as solver/ctc/transit.cpp writes it (the tables the report reads)."""
+    os.makedirs(folder)
+    files = {
+        "summary.csv": f"finished,transit_time,seed\n1,{transit_time},{seed}\n",
+        "series.csv": "time,y,bonds\n" + "".join(f"{0.01 * k:.2f},{0.3 * k},{k % 3}\n" for k in range(500)),
+        "bond_events.csv": "time,formed,ligand_arclength,ligand_y,ligand_z\n1.5,1,40.5,30,7\n",
+        "bond_histogram.csv": "bonds,samples\n0,400\n1,100\n",
+        "scene.ini": f"[run]\nseed = {seed}\n",
+        "run.json": '{"git_revision": "abc1234", "status": "finished"}\n',
+        "membrane_0000.vtp": "<VTKFile/>\n",
+    }
+    for name, text in files.items():
+        with open(os.path.join(folder, name), "w") as f:
+            f.write(text)
+
+
+class ArchiveTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.results = os.path.join(self.tmp.name, "results", "quick")
+        self.archive = os.path.join(self.tmp.name, "archive", "quick")
+        write_run(os.path.join(self.results, "curved_f15_s1"), 1, 28.5)
+        write_run(os.path.join(self.results, "curved_f15_s2"), 2, 27.0)
+        os.makedirs(os.path.join(self.results, "curved_f15_s3.run"))  # a run still going: not archived
+        subprocess.run([sys.executable, os.path.join(FIGURES, "archive_ctc_runs.py"), self.results, self.archive],
+                       check=True, capture_output=True)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_the_archive_keeps_the_tables_and_not_the_snapshots(self):
+        self.assertEqual(sorted(os.listdir(self.archive)), ["curved_f15_s1", "curved_f15_s2"])
+        kept = sorted(os.listdir(os.path.join(self.archive, "curved_f15_s1")))
+        self.assertEqual(kept, ["bond_events.csv", "bond_histogram.csv", "run.json", "scene.ini", "series.csv.gz",
+                                "summary.csv"])
+
+    def test_an_archived_run_reads_back_as_the_original(self):
+        fresh = ctc_runs.find_runs(self.results, ["curved_f15"])["curved_f15"]
+        empty = os.path.join(self.tmp.name, "nothing")
+        archived = ctc_runs.find_runs(empty, ["curved_f15"], self.archive)["curved_f15"]
+        self.assertEqual([r.seed for r in archived], [1, 2])
+        for a, b in zip(fresh, archived):
+            self.assertFalse(a.archived)
+            self.assertTrue(b.archived)
+            self.assertEqual(a.summary, b.summary)
+            self.assertEqual(b.revision, "abc1234")
+            for table in ("series", "events", "histogram"):
+                for column, values in getattr(a, table).items():
+                    self.assertEqual(list(values), list(getattr(b, table)[column]), (table, column))
+
+    def test_a_run_in_the_results_folder_wins_over_its_archived_copy(self):
+        write_run(os.path.join(self.tmp.name, "rerun", "curved_f15_s1"), 1, 30.0)
+        runs = ctc_runs.find_runs(os.path.join(self.tmp.name, "rerun"), ["curved_f15"], self.archive)["curved_f15"]
+        self.assertEqual([(r.seed, r.archived) for r in runs], [(1, False), (2, True)])
+        self.assertEqual(runs[0].summary["transit_time"], 30.0)
+
+    def test_archiving_twice_gives_the_same_bytes(self):
+        path = os.path.join(self.archive, "curved_f15_s1", "series.csv.gz")
+        first = open(path, "rb").read()
+        subprocess.run([sys.executable, os.path.join(FIGURES, "archive_ctc_runs.py"), self.results, self.archive],
+                       check=True, capture_output=True)
+        self.assertEqual(open(path, "rb").read(), first)
+
+
+if __name__ == "__main__":
+    unittest.main()
