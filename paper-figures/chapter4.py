@@ -585,7 +585,7 @@ FACTS = """\
 * **L* sweep.** As 4.3.3 states, L_d* = 2.0 and W_d* = 0.8 for all three lengths (so the physical
   spacings scale with L; Table 4.1's W_d = 4.8 um holds for L = 6 um).
 * **Periodicity.** The quick profile stops when the cycle-to-cycle change is below 2 % (at least 3, at most
-  10 periods); 'periods' and 'periodic' of each case are in the cost table.
+  30 periods, reproductions/sweep.sh); 'periods' and 'periodic' of each case are in the cost table.
 * **Qualitative claims** of the thesis are turned into measured numbers (the note column says the claim);
   rows without a thesis number have verdict '-'. Verdict 'agrees' means within 25 % of the thesis number;
   for lower bounds ('more than 50 %') read the note.
@@ -620,7 +620,7 @@ of the wall (> 0.5), MTS propagation {get('mts_location_max_over_L'):.2f} L (0.5
   and sign changes of kappa near the free tip count as a third stretch state. The curvature at site A
   (s = L/4, 2.5 nodes from the base) carries the basal-spring moment, so the ordering of the sites
   (thesis: A lowest) depends on the spring choice as well as on the resolution.
-* **Non-periodic cases.** The cases that hit run.max_periods = 10 (listed at the top) are the weakly
+* **Non-periodic cases.** The cases that hit run.max_periods (listed at the top, if any) are the weakly
   deflected ones (low Re_peak, high Wo) whose start-up offset decays slowly; their maximal deflection is
   taken as half the peak-to-peak value, which removes most of the offset.
 * **Phase lags.** A tip-deflection lag at or just below 90 deg (thesis: more than 1/4 cycle; 0.6 pi for

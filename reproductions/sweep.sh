@@ -25,12 +25,17 @@ out=$(realpath "$out")
 # The program and each profile's settings: the cilium cases (chapters 4, 5) by default; a
 # sweep.conf beside the case list overrides them (chapter 6: biofsi ctc, with seeds: every
 # case then runs once per seed as <name>_s<seed> with --set run.seed=<seed>).
+# run.max_periods = 30: the weakly deflected chapter 4 cases settle slowly (quick profile,
+# measured 2026-12-17 with max_periods 30: wo_1.5 periodic after 12 periods, re_0.10 and
+# wo_1.0 after 17, re_0.05 after 18, wo_1.2 after 21, 61-730 s each; with 10 they stopped
+# still drifting); the others stop as soon as two cycles agree, so the cap costs only the
+# cases that need it.
 program=cilium
 profile_settings() {
   case $1 in
     smoke)  echo "--set resolution.cells_per_length=10 --set run.min_periods=1 --set run.max_periods=1 --set run.samples_per_period=40" ;;
-    quick)  echo "--set resolution.cells_per_length=10 --set run.min_periods=3 --set run.max_periods=10 --set run.periodic_tolerance=0.02" ;;
-    thesis) echo "--set resolution.cells_per_length=60 --set run.min_periods=3 --set run.max_periods=12 --set run.periodic_tolerance=0.01" ;;
+    quick)  echo "--set resolution.cells_per_length=10 --set run.min_periods=3 --set run.max_periods=30 --set run.periodic_tolerance=0.02" ;;
+    thesis) echo "--set resolution.cells_per_length=60 --set run.min_periods=3 --set run.max_periods=30 --set run.periodic_tolerance=0.01" ;;
     *) return 1 ;;
   esac
 }
