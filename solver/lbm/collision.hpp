@@ -84,10 +84,9 @@ inline CellMoments cell_moments(const double* f, const double* force) {
   return {m.rho, {m.ux, m.uy, m.uz}};
 }
 
-// The collisions below work on a block of W cells at once, f[i][w]: every
-// inner loop runs over w, so the compiler vectorises across cells (W = 8
-// doubles fill an AVX-512 register). W = 1 is the single-cell form used by
-// boundary nodes and analysis.
+// The MRT and power-law collisions work on a block of W cells at once,
+// f[i][w], each row read as one Pack<W> (W = native_pack_width in the bulk
+// sweep). W = 1 is the single-cell form used by boundary nodes and analysis.
 template <int W>
 struct Block {
   double f[Q][W];
