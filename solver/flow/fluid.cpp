@@ -59,7 +59,7 @@ template <class Var, int W>
 // power-law variants gather the block, collide, scatter.
 template <class Var, int W>
 inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n,
-                         const lbm::CollisionParams& p) {
+                         const lbm::CollisionParams& p, double omega) {
   using P = lbm::Pack<W>;
   const P Fx = cells_force<Var, W>(fluid, p, n, 0), Fy = cells_force<Var, W>(fluid, p, n, 1),
           Fz = cells_force<Var, W>(fluid, p, n, 2);
@@ -68,7 +68,7 @@ inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n,
     const auto get = [&](int i) { return lbm::load_pack<W>(s.in[i] + n); };
     const auto put = [&](int i, const P& v) { lbm::store_pack<W>(s.out[i] + n, v); };
     const lbm::Moments<P> m = lbm::moments_of<Var::forced, P>(get, Fx, Fy, Fz);
-    lbm::bgk_update<Var::forced, P>(get, put, m, lbm::broadcast<W>(1.0 / p.tau), Fx, Fy, Fz);
+    lbm::bgk_update<Var::forced, P>(get, put, m, lbm::broadcast<W>(omega), Fx, Fy, Fz);
   } else {
     lbm::Block<W> b;
 #pragma GCC unroll 19
@@ -89,14 +89,15 @@ void bulk_sweep(Fluid& fluid, const Fluid::Region& r) {
   constexpr int W = lbm::native_pack_width;
   const Streams s = streams(fluid.storage(), parity);
   const lbm::CollisionParams& p = fluid.setup().params;
+  const double omega = 1.0 / p.tau;  // Newtonian BGK's rate, once per sweep
   const auto& st = fluid.storage();
   const std::ptrdiff_t cells = std::ptrdiff_t(r.z1 - r.z0) * (r.y1 - r.y0) * (r.x1 - r.x0);
   auto row = [&](int y, int z) {
     const std::ptrdiff_t start = st.index(r.x0, y, z);
     const int nx = r.x1 - r.x0;
     int x = 0;
-    for (; x + W <= nx; x += W) update_cells<Var, W>(s, fluid, start + x, p);
-    for (; x < nx; ++x) update_cells<Var, 1>(s, fluid, start + x, p);
+    for (; x + W <= nx; x += W) update_cells<Var, W>(s, fluid, start + x, p, omega);
+    for (; x < nx; ++x) update_cells<Var, 1>(s, fluid, start + x, p, omega);
   };
   // Small domains stay out of OpenMP entirely: even a parallel region with
   // a false if() clause costs a futex call per step (measured by make stress).

@@ -147,19 +147,27 @@ inline double shear_rate_times_tau(const double pi[6], double rho) {
   return std::sqrt(2.0 * pp) / (2.0 * rho * lattice::cs2);
 }
 
-// The rows of a block as packs.
-template <int W>
+// The rows of a block as packs: force component a (zero where the variant
+// has no force), and the moments.
+template <bool forced, int W>
 [[gnu::always_inline]] inline Pack<W> force_pack(const Block<W>& b, int a) {
-  return load_pack<W>(b.force[a]);
+  if constexpr (forced)
+    return load_pack<W>(b.force[a]);
+  else
+    return Pack<W>{};
+}
+
+template <int W>
+[[gnu::always_inline]] inline Moments<Pack<W>> moments_pack(const BlockMoments<W>& m) {
+  return {load_pack<W>(m.rho), load_pack<W>(m.ux), load_pack<W>(m.uy), load_pack<W>(m.uz)};
 }
 
 template <bool forced, int W>
 inline BlockMoments<W> block_moments(const Block<W>& b) {
   using P = Pack<W>;
-  const P zero{};
   const auto get = [&](int i) { return load_pack<W>(b.f[i]); };
-  const Moments<P> m = forced ? moments_of<true, P>(get, force_pack(b, 0), force_pack(b, 1), force_pack(b, 2))
-                              : moments_of<false, P>(get, zero, zero, zero);
+  const Moments<P> m = moments_of<forced, P>(get, force_pack<forced>(b, 0), force_pack<forced>(b, 1),
+                                             force_pack<forced>(b, 2));
   BlockMoments<W> bm;
   store_pack<W>(bm.rho, m.rho), store_pack<W>(bm.ux, m.ux);
   store_pack<W>(bm.uy, m.uy), store_pack<W>(bm.uz, m.uz);
@@ -174,15 +182,11 @@ inline void block_tau(const Block<W>& b, const BlockMoments<W>& m, const Collisi
   if constexpr (Var::viscosity == Viscosity::newtonian) {
     for (int w = 0; w < W; ++w) tau[w] = p.tau;
   } else {
-    using Pk = Pack<W>;
-    const Moments<Pk> mp{load_pack<W>(m.rho), load_pack<W>(m.ux), load_pack<W>(m.uy),
-                         load_pack<W>(m.uz)};
-    const Pk zero{};
-    Pk pi_pack[6];
-    noneq_stress<Var::forced, Pk>([&](int i) { return load_pack<W>(b.f[i]); }, mp,
-                                  Var::forced ? force_pack(b, 0) : zero,
-                                  Var::forced ? force_pack(b, 1) : zero,
-                                  Var::forced ? force_pack(b, 2) : zero, pi_pack);
+    constexpr bool forced = Var::forced;
+    Pack<W> pi_pack[6];
+    noneq_stress<forced, Pack<W>>([&](int i) { return load_pack<W>(b.f[i]); }, moments_pack(m),
+                                  force_pack<forced>(b, 0), force_pack<forced>(b, 1),
+                                  force_pack<forced>(b, 2), pi_pack);
     double pi[6][W], P[W];
     for (int k = 0; k < 6; ++k) store_pack<W>(pi[k], pi_pack[k]);
     for (int w = 0; w < W; ++w) {
@@ -243,13 +247,10 @@ template <bool forced, class T, class Get, class Put>
 template <bool forced, int W>
 [[gnu::always_inline]] inline void collide_bgk(Block<W>& b, const BlockMoments<W>& m, const double tau[W]) {
   using P = Pack<W>;
-  const Moments<P> mp{load_pack<W>(m.rho), load_pack<W>(m.ux), load_pack<W>(m.uy), load_pack<W>(m.uz)};
-  const P omega = 1.0 / load_pack<W>(tau);
-  const P zero{};
   bgk_update<forced, P>([&](int i) { return load_pack<W>(b.f[i]); },
-                        [&](int i, const P& v) { store_pack<W>(b.f[i], v); }, mp, omega,
-                        forced ? force_pack(b, 0) : zero, forced ? force_pack(b, 1) : zero,
-                        forced ? force_pack(b, 2) : zero);
+                        [&](int i, const P& v) { store_pack<W>(b.f[i], v); }, moments_pack(m),
+                        1.0 / load_pack<W>(tau), force_pack<forced>(b, 0),
+                        force_pack<forced>(b, 1), force_pack<forced>(b, 2));
 }
 
 // MRT with forcing (eq. 20-24): f <- f + M^-1 [ -S (m - m^eq) + (I - S/2) M Fbar ].
@@ -277,8 +278,8 @@ template <bool forced, int W>
   P sq = broadcast<W>(p.mrt.s_q), sm = broadcast<W>(p.mrt.s_m);
   if (p.mrt_magic) sq = sm = lattice::MrtRates::magic_s_q(tau_p);
   const double s_e = p.mrt.s_e, s_eps = p.mrt.s_eps, s_pi = p.mrt.s_pi;
-  const P rho = load_pack<W>(cm.rho), ux = load_pack<W>(cm.ux), uy = load_pack<W>(cm.uy),
-          uz = load_pack<W>(cm.uz);
+  const Moments<P> mp = moments_pack(cm);
+  const P rho = mp.rho, ux = mp.ux, uy = mp.uy, uz = mp.uz;
   const P jx = rho * ux, jy = rho * uy, jz = rho * uz;
   const P ir = 1.0 / rho;
   const P jj = (jx * jx + jy * jy + jz * jz) * ir;
@@ -306,8 +307,8 @@ template <bool forced, int W>
   dm[18] = -sm * dm[18];
   if constexpr (forced) {
     // + (I - S/2) M Fbar, M Fbar in moment space (ERRATA eq. 20/24).
-    const P Fx = load_pack<W>(b.force[0]), Fy = load_pack<W>(b.force[1]),
-            Fz = load_pack<W>(b.force[2]);
+    const P Fx = force_pack<forced>(b, 0), Fy = force_pack<forced>(b, 1),
+            Fz = force_pack<forced>(b, 2);
     const P uF = ux * Fx + uy * Fy + uz * Fz;
     const P p3 = 2.0 * (2.0 * ux * Fx - uy * Fy - uz * Fz);
     const P pw = 2.0 * (uy * Fy - uz * Fz);

@@ -45,10 +45,10 @@ std::string kernel_name(const Variant& v) {
   return s;
 }
 
-// The in-place update of biofsi_bench_stream over `buffer` (all 2.0: the fixed
-// point), in GB/s at 16 B per element.
 using Buffer = std::vector<double, core::HugePageAllocator<double>>;  // as the lattice's
 
+// The in-place update of biofsi_bench_stream over `buffer` (all 2.0: the fixed
+// point), in GB/s at 16 B per element.
 double inplace_update_gbs(Buffer& buffer) {
   double* c = buffer.data();
   const std::ptrdiff_t size = std::ptrdiff_t(buffer.size());
@@ -95,10 +95,9 @@ Measured measure(const Variant& v, int n, double seconds_target, double fixed_ba
   const double t2 = time_steps(2);
   const int steps = std::max(2, int(seconds_target / std::max(t2 / 2, 1e-6)));
   const double bytes = v.forcing == lbm::Forcing::field ? 328.0 : 304.0;
-  // A buffer of the lattice's size, first touched by the threads that update it.
-  Buffer buffer(std::size_t(fluid.storage().padded_cells()) * lattice::Q);
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(buffer.size()); ++i) buffer[std::size_t(i)] = 2.0;
+  // A buffer of the lattice's size, filled as the lattice is (by one thread;
+  // this machine has one NUMA node, so first touch does not matter here).
+  Buffer buffer(std::size_t(fluid.storage().padded_cells()) * lattice::Q, 2.0);
   inplace_update_gbs(buffer);  // warm-up
   std::vector<double> rates, bandwidths, fractions;
   for (int r = 0; r < 5; ++r) {
