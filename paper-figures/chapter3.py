@@ -6,7 +6,8 @@
   sphere_cd.csv           validate_sphere: C_D(t) over the last period per
                           resolution, with the unsteady-Stokes reference    -> Fig. 3.3b
   cilium_grid_tip.csv,    validate_cilium_grid: tip deflection vs time per
-  cilium_grid_profile.csv grid and the final profiles (inset)               -> Fig. 3.4b
+  cilium_grid_profile.csv grid and the profiles at the window's end (inset),
+  cilium_grid_equilibrium the equilibrium profiles per grid                -> Fig. 3.4b
 
 usage: /usr/bin/python3 paper-figures/chapter3.py [--results DIR] [--out DIR]
 A missing input skips its figure with a message.
@@ -82,20 +83,33 @@ def sphere(results, out):
 def cilium_grid(results, out):
     tip = read(os.path.join(results, "cilium_grid_tip.csv"))
     prof = read(os.path.join(results, "cilium_grid_profile.csv"))
-    fig, ax = plt.subplots(figsize=(5.5, 4))
+    equilibrium_file = os.path.join(results, "cilium_grid_equilibrium.csv")
+    equilibrium = read(equilibrium_file) if os.path.exists(equilibrium_file) else None
+    fig, (ax, right) = plt.subplots(1, 2, figsize=(10, 4))
     for n, g in sorted(grouped(tip, "N").items()):
         ax.plot(g["t_viscous"], g["tip_deflection_over_L"], label=f"$\\Delta x = L/{n:g}$")
     ax.set_xlabel("$t \\, \\nu / H^2$")
     ax.set_ylabel("tip deflection $\\delta / L$")
-    ax.set_title("Fig. 3.4b: cilium in steady flow, Re = 0.02, delta width h = L/10 on every grid", fontsize=9)
+    ax.set_title("(a) transient, delta width h = L/10 on every grid", fontsize=9)
     ax.legend(loc="upper left")
     inset = ax.inset_axes([0.62, 0.1, 0.35, 0.45])
     for n, g in sorted(grouped(prof, "N").items()):
         inset.plot(g["x_over_L"], g["z_over_L"], lw=1)
     inset.set_xlabel("x / L", fontsize=6)
     inset.set_ylabel("z / L", fontsize=6)
-    inset.set_title("final profiles (x stretched)", fontsize=7)
+    inset.set_title("profiles at t_end (x stretched)", fontsize=7)
     inset.tick_params(labelsize=6)
+    if equilibrium is not None:
+        for n, g in sorted(grouped(equilibrium, "N").items()):
+            delta = g["x_over_L"][-1]
+            right.plot(g["x_over_L"], g["z_over_L"], marker=".", ms=3, label=f"$\\Delta x = L/{n:g}$: tip x = {delta:.4f} L")
+        right.plot([0, 0], [0, 1], "k:", lw=1, label="initial (vertical)")
+        right.set_aspect("equal")
+        right.set_xlabel("x / L")
+        right.set_ylabel("z / L")
+        right.legend(fontsize=7, loc="upper right")
+    right.set_title("(b) equilibrium profiles (steady coupled solve)", fontsize=9)
+    fig.suptitle("Fig. 3.4b: cilium in steady flow, Re = 0.02")
     save(fig, out, "fig3_4b_cilium_grid")
 
 

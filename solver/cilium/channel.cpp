@@ -72,6 +72,18 @@ void CiliumChannel::step() {
   ++step_;
 }
 
+void CiliumChannel::place_cilium(const Eigen::Matrix3Xd& positions) {
+  body_.value().place(positions, coupling_->body(0));
+}
+
+void CiliumChannel::step_held() {
+  coupling_->set_background_force({drive(step_), 0, 0});
+  coupling_->step();  // no structure update: the points keep their place and zero velocity
+  ++step_;
+}
+
+Eigen::Matrix3Xd CiliumChannel::cilium_load() const { return body_.value().load(coupling_->body(0)); }
+
 void CiliumChannel::steps(long n) {
   for (long k = 0; k < n; ++k) step();
 }

@@ -32,6 +32,15 @@ public:
   void step();
   void steps(long n);
 
+  // The cilium held still (the steady solve of cilium/equilibrium.hpp). Requires
+  // has_cilium(). place_cilium: puts it at `positions` at rest (the tip-deflection
+  // reference unchanged); step_held: one step with it held where it is (eq. 66 with
+  // U = 0, its state unchanged); cilium_load: the hydrodynamic force per unit length on
+  // it in the last step (lattice units).
+  void place_cilium(const Eigen::Matrix3Xd& positions);
+  void step_held();
+  Eigen::Matrix3Xd cilium_load() const;
+
   // Checkpoints: `stem`.fluid (flow/checkpoint.hpp) and `stem`.cilium (the
   // filament's positions, velocities, reference and time, and the step
   // count), so a loaded channel continues bit for bit. load() needs a channel

@@ -46,4 +46,16 @@ void ImmersedFilament::update(LagrangianPoints& points) {
   points.velocity = filament_.velocities();
 }
 
+Eigen::Matrix3Xd ImmersedFilament::load(const LagrangianPoints& points) const {
+  Eigen::Matrix3Xd f(3, filament_.points());
+  for (Eigen::Index i = 0; i < f.cols(); ++i) f.col(i) = -points.force.col(i) * volume_[i] / filament_.lumped_length(i);
+  return f;
+}
+
+void ImmersedFilament::place(const Eigen::Matrix3Xd& positions, LagrangianPoints& points) {
+  filament_.set_state(positions, Eigen::Matrix3Xd::Zero(3, positions.cols()));
+  points.position = positions;
+  points.velocity.setZero();
+}
+
 }  // namespace biofsi::ibm

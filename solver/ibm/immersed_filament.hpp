@@ -41,6 +41,13 @@ public:
   // position and velocity (for the spreading and the next step).
   void update(LagrangianPoints& points);
 
+  // The hydrodynamic force per unit length on each point of the filament in the step
+  // whose points.force is given (minus the force the fluid got, times dV / l): for a
+  // filament held still, eq. 66 with U = 0, the load of its static shape.
+  Eigen::Matrix3Xd load(const LagrangianPoints& points) const;
+  // Places the filament at `positions` at rest (drag and time unchanged).
+  void place(const Eigen::Matrix3Xd& positions, LagrangianPoints& points);
+
   const structure::Filament& filament() const { return filament_; }
   structure::Filament& filament() { return filament_; }
   // Sub-steps the last update took (the structure's own stable step).

@@ -18,17 +18,28 @@
 // grid discretises the same problem; the full run adds the thesis rule on the finer grids
 // and reports how far the width moves delta.
 //
-// What fits this machine: the cilium relaxes to its equilibrium on the time
-// scale zeta L^3 / (k L) ~ 1e-2 s, about 100 viscous times H^2/nu (1.2e-4 s),
-// i.e. 1e6-1e7 fluid steps per grid. The case therefore compares the tip
-// deflection delta(t) over a fixed window of physical time (the deflection
-// transient of Fig. 3.4b) and reports how far from equilibrium the window
-// ends (d delta / dt at its end). Measured per grid: delta(t_end)/L, its
-// relative change between successive grids, the Richardson-extrapolated
-// value from the last three grids with the observed order; the tip series
-// and the final profiles go to <out>/cilium_grid_tip.csv and
-// cilium_grid_profile.csv (paper-figures/cilium_grid.py draws Fig. 3.4b).
-//   quick: N = 10, 15, 20 over 2 viscous times;  full: N = 10, 15, 20, 30 over 8.
+// Two parts.
+// 1. The transient: the cilium relaxes to its equilibrium on the time scale
+//    zeta L^3 / (k L) ~ 1e-2 s, 100-170 viscous times H^2/nu (1.2e-4 s), i.e. 1e6-1e7 fluid
+//    steps per grid, so the deflection delta(t) is compared over a fixed window of physical
+//    time (the transient of Fig. 3.4b), with how far from equilibrium the window ends
+//    (d delta / dt at its end): delta(t_end)/L, its relative change between successive
+//    grids, the Richardson-extrapolated value from the last three grids with the observed
+//    order.
+// 2. The equilibrium (the profile and tip deflection of Fig. 3.4b) by the steady coupled
+//    solve of cilium/equilibrium.hpp (the cilium held still while the flow settles, its
+//    static shape under that load, repeated: ~10-15 viscous times instead of ~1000), with
+//    the same per-grid rows. Checked against something it did not produce: the coupled
+//    time-stepping started from the equilibrium must stay there: the tip drifts by less
+//    than 1e-6 L in one viscous time. Near it the transient relaxes with a time of ~170
+//    viscous times (N = 10: 1.3e-4 L per viscous time at 0.879 L, 400 viscous times in), so
+//    this holds delta_eq within ~2e-4 L of the time-stepping's limit (measured drift: 8e-9 L).
+// The tip series, the transient's final profiles and the equilibrium profiles go to
+// <out>/cilium_grid_tip.csv, cilium_grid_profile.csv and cilium_grid_equilibrium.csv
+// (paper-figures/chapter3.py draws Fig. 3.4b).
+//   quick: transient N = 10, 15, 20 over 2 viscous times, equilibrium N = 10;
+//   full:  transient N = 10, 15, 20, 30 over 8, equilibrium N = 10, 15, 20, 30; and the
+//          thesis rule h = max(radius, dx) = dx: transient N = 15, 20, 30, equilibrium 15, 20.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -37,6 +48,7 @@
 #include <vector>
 
 #include "cilium/channel.hpp"
+#include "cilium/equilibrium.hpp"
 #include "io/csv_writer.hpp"
 #include "summary.hpp"
 
@@ -67,16 +79,34 @@ struct GridRun {
   double at_window = 0;
 };
 
-// min_delta_width: h >= this many L (Resolution::min_delta_width); 0 is the thesis rule.
-GridRun run_grid(int n, double viscous_times, int samples, double min_delta_width) {
+PhysicalParameters steady_flow() {
   PhysicalParameters p;
   p.reynolds_peak = 0.02;
   p.womersley = 0.0;  // steady drive
+  return p;
+}
+
+// min_delta_width: h >= this many L (Resolution::min_delta_width); 0 is the thesis rule.
+Resolution grid(int n, double min_delta_width) {
   Resolution r;
   r.cells_per_length = n;
   r.tau = 0.5 + (coarsest_tau - 0.5) * n / coarsest;  // dt/dx fixed
   r.min_delta_width = min_delta_width;
-  CiliumChannel channel(p, r);
+  return r;
+}
+
+double signed_tip_deflection(const CiliumChannel& channel, int n) {
+  return channel.filament().diagnostics().tip_deflection_signed / n;
+}
+
+Eigen::Matrix3Xd profile_over_length(const CiliumChannel& channel, int n) {
+  const auto& x = channel.filament().positions();
+  return (x.colwise() - x.col(0)) / double(n);
+}
+
+GridRun run_grid(int n, double viscous_times, int samples, double min_delta_width) {
+  const Resolution r = grid(n, min_delta_width);
+  CiliumChannel channel(steady_flow(), r);
   GridRun g;
   g.n = n;
   g.h = channel.setup().h;
@@ -98,8 +128,7 @@ GridRun run_grid(int n, double viscous_times, int samples, double min_delta_widt
   g.seconds = clock.seconds();
   const auto& timing = channel.coupling().timing();
   g.ib_fraction = timing.ib_seconds / timing.fluid_seconds;
-  const auto& x = channel.filament().positions();
-  g.profile = (x.colwise() - x.col(0)) / double(n);
+  g.profile = profile_over_length(channel, n);
   const std::size_t k = g.t.size() - 1, k0 = std::size_t(0.9 * double(k));
   g.end_rate = (g.deflection[k] - g.deflection[k0]) / (g.t[k] - g.t[k0]);
   g.at_window = g.deflection[k] - g.end_rate * (g.t[k] - viscous_times);
@@ -109,6 +138,59 @@ GridRun run_grid(int n, double viscous_times, int samples, double min_delta_widt
               g.max_stretch, g.ib_fraction, g.seconds);
   std::fflush(stdout);
   return g;
+}
+
+struct EquilibriumRun {
+  int n = 0;
+  double deflection = 0;  // delta / L
+  double seconds = 0, fluid_time = 0;  // viscous times
+  int iterations = 0;
+  bool converged = false;
+  double drift = 0;  // |delta(t + drift_window) - delta| / L of the coupled time-stepping from it
+  Eigen::Matrix3Xd profile;
+};
+
+// A profile (in L, base at the origin, points at s = j / N_coarse) resampled at the n + 1
+// points s = i / n of a finer grid, in its cells: linear in s, so each segment is ds to
+// O(ds^2 curvature^2), which the first static solve removes.
+Eigen::Matrix3Xd resampled(const Eigen::Matrix3Xd& profile, int n, const Eigen::Vector3d& base) {
+  const Eigen::Index coarse = profile.cols() - 1;
+  Eigen::Matrix3Xd x(3, n + 1);
+  for (int i = 0; i <= n; ++i) {
+    const double j = double(i) * double(coarse) / n;
+    const Eigen::Index j0 = std::min<Eigen::Index>(Eigen::Index(j), coarse - 1);
+    const double w = j - double(j0);
+    x.col(i) = base + n * ((1 - w) * profile.col(j0) + w * profile.col(j0 + 1));
+  }
+  return x;
+}
+
+// start: the equilibrium profile of a coarser grid to begin from (grid sequencing: about
+// half the iterations of a start from the vertical cilium), or empty.
+EquilibriumRun run_equilibrium(int n, double min_delta_width, double drift_window, const Eigen::Matrix3Xd& start,
+                               bool progress) {
+  CiliumChannel channel(steady_flow(), grid(n, min_delta_width));
+  const Stopwatch clock;
+  if (start.cols() > 0) channel.place_cilium(resampled(start, n, channel.filament().parameters().base_position));
+  biofsi::cilium::EquilibriumOptions options;
+  options.progress = progress;  // a line per iteration on stderr (N = 30: ~2 min each)
+  const auto solved = biofsi::cilium::solve_equilibrium(channel, options);
+  EquilibriumRun e;
+  e.n = n;
+  e.seconds = clock.seconds();
+  e.fluid_time = solved.fluid_time;
+  e.iterations = int(solved.history.size());
+  e.converged = solved.converged;
+  e.deflection = signed_tip_deflection(channel, n);
+  e.profile = profile_over_length(channel, n);
+  const double nu = channel.setup().units.lattice_viscosity(), H = channel.setup().extent.nz;
+  channel.steps(long(std::ceil(drift_window * H * H / nu)));
+  e.drift = std::abs(signed_tip_deflection(channel, n) - e.deflection);
+  std::printf("  N = %2d equilibrium: delta/L = %.7f after %d iterations, %.2f viscous times, %.1f s; "
+              "coupled time-stepping from it: drift %.1e L in %.1f viscous times\n",
+              n, e.deflection, e.iterations, e.fluid_time, e.seconds, e.drift, drift_window);
+  std::fflush(stdout);
+  return e;
 }
 
 // delta(h) = delta* + C h^p through three grids (any ratios): p by bisection on
@@ -133,6 +215,13 @@ Richardson richardson(const double h[3], const double d[3]) {
   return {d[2] - c * std::pow(h[2], p), p};
 }
 
+void write_equilibria(const std::string& dir, const std::vector<EquilibriumRun>& runs) {
+  biofsi::io::CsvWriter prof(dir + "/cilium_grid_equilibrium.csv", {"N", "s_over_L", "x_over_L", "z_over_L"});
+  for (const auto& e : runs)
+    for (Eigen::Index i = 0; i < e.profile.cols(); ++i)
+      prof.row({double(e.n), double(i) / e.n, e.profile(0, i), e.profile(2, i)});
+}
+
 void write_series(const std::string& dir, const std::vector<GridRun>& runs) {
   std::filesystem::create_directories(dir);
   biofsi::io::CsvWriter tip(dir + "/cilium_grid_tip.csv", {"N", "t_viscous", "tip_deflection_over_L"});
@@ -142,6 +231,39 @@ void write_series(const std::string& dir, const std::vector<GridRun>& runs) {
   for (const auto& g : runs)
     for (Eigen::Index i = 0; i < g.profile.cols(); ++i)
       prof.row({double(g.n), double(i) / g.n, g.profile(0, i), g.profile(2, i)});
+}
+
+// The rows of one grid series of delta/L: the relative change between successive grids
+// (the last one checked), the Richardson-extrapolated value and the observed order of the
+// last three grids.
+void report_series(Summary& summary, const std::string& what, const std::vector<int>& ns,
+                   const std::vector<double>& delta) {
+  double largest_change = 0;
+  for (std::size_t k = 1; k < ns.size(); ++k) {
+    const double change = std::abs(delta[k] - delta[k - 1]) / std::abs(delta[k]);
+    largest_change = std::max(largest_change, change);
+    const std::string tag = what + " N=" + std::to_string(ns[k - 1]) + "->" + std::to_string(ns[k]);
+    // Converging: the change shrinks grid by grid; the last one is the grid-independence number.
+    if (k + 1 < ns.size()) summary.info_row("relative change of " + tag, change);
+    else summary.error_row("relative change of " + tag, delta[k], delta[k - 1], change, 0.05);
+  }
+  if (ns.size() < 3) return;
+  const std::size_t m = ns.size();
+  const double h[3] = {1.0 / ns[m - 3], 1.0 / ns[m - 2], 1.0 / ns[m - 1]};
+  const double d[3] = {delta[m - 3], delta[m - 2], delta[m - 1]};
+  const Richardson rich = richardson(h, d);
+  summary.info_row("Richardson-extrapolated " + what + " / L (last three grids; NaN: not monotone)", rich.value);
+  // The differences must shrink (a converging series): order > 0.5 as a loose floor, unless
+  // every change is already below 1e-3 of delta: with h fixed the transient's grids agree
+  // to ~1e-4 (measured: 1.6e-4 then 1.0e-4 at N = 10, 15, 20), where the sign of the change
+  // is set by the O(ds^2) filament and tau-dependent terms and an order is not defined.
+  if (largest_change < 1e-3) {
+    summary.error_row("largest relative change of " + what + " between grids (converged below 1e-3)", largest_change,
+                      0, largest_change, 1e-3);
+    summary.info_row("observed order of " + what + " (last three grids; changes below 1e-3)", rich.order);
+  } else {
+    summary.order_row("observed order of " + what + " (last three grids)", rich.order, 0.5);
+  }
 }
 
 }  // namespace
@@ -161,33 +283,36 @@ int main(int argc, char** argv) {
     summary.info_row("tip deflection delta/L at t_end " + tag, g.at_window, g.seconds);
     summary.error_row("max stretch " + tag + " (thesis keeps < 0.5 %)", g.max_stretch, 0, g.max_stretch, 5e-3);
   }
-  double largest_change = 0;
-  for (std::size_t k = 1; k < runs.size(); ++k) {
-    const double a = runs[k - 1].at_window, b = runs[k].at_window, change = std::abs(b - a) / std::abs(b);
-    largest_change = std::max(largest_change, change);
-    const std::string tag = "N=" + std::to_string(runs[k - 1].n) + "->" + std::to_string(runs[k].n);
-    // Converging: the change shrinks grid by grid; the last one is the grid-independence number.
-    if (k + 1 < runs.size()) summary.info_row("relative change of delta " + tag, change);
-    else summary.error_row("relative change of delta " + tag, b, a, change, 0.05);
+  std::vector<int> ns;
+  std::vector<double> at_window;
+  for (const auto& g : runs) {
+    ns.push_back(g.n);
+    at_window.push_back(g.at_window);
   }
-  const std::size_t m = runs.size();
-  const double h[3] = {1.0 / runs[m - 3].n, 1.0 / runs[m - 2].n, 1.0 / runs[m - 1].n};
-  const double d[3] = {runs[m - 3].at_window, runs[m - 2].at_window, runs[m - 1].at_window};
-  const Richardson rich = richardson(h, d);
-  summary.info_row("Richardson-extrapolated delta/L (last three grids; NaN: not monotone)", rich.value);
-  // The differences must shrink (a converging series): order > 0.5 as a loose floor, unless
-  // every change is already below 1e-3 of delta: with h fixed the grids agree to ~1e-4
-  // (measured: 1.6e-4 then 1.0e-4 at N = 10, 15, 20), where the sign of the change is set by
-  // the O(ds^2) filament and tau-dependent terms and an order is not defined.
-  if (largest_change < 1e-3) {
-    summary.error_row("largest relative change of delta between grids (converged below 1e-3)", largest_change, 0,
-                      largest_change, 1e-3);
-    summary.info_row("observed order of delta(t_end) (last three grids; changes below 1e-3)", rich.order);
-  } else {
-    summary.order_row("observed order of delta(t_end) (last three grids)", rich.order, 0.5);
-  }
+  report_series(summary, "delta(t_end)", ns, at_window);
   summary.info_row("finest grid: d(delta/L)/d(t/t_v) over the last 10 % of the window", runs.back().end_rate);
   summary.info_row("finest grid: IB time / fluid time per step", runs.back().ib_fraction);
+
+  // The equilibrium on each grid, and the coupled time-stepping from it.
+  // quick: the coarsest grid only (13 s; N = 15 would add ~75 s to make test).
+  const std::vector<int> equilibrium_grids = summary.quick() ? std::vector<int>{10} : grids;
+  std::vector<EquilibriumRun> equilibria;
+  std::vector<double> delta_eq;
+  for (int n : equilibrium_grids) {
+    equilibria.push_back(
+        run_equilibrium(n, fixed_delta_width, 1.0, equilibria.empty() ? Eigen::Matrix3Xd() : equilibria.back().profile,
+                        !summary.quick()));
+    const auto& e = equilibria.back();
+    delta_eq.push_back(e.deflection);
+    const std::string tag = "N=" + std::to_string(n) + " h=L/10";
+    summary.info_row("equilibrium tip deflection delta_eq/L " + tag, e.deflection, e.seconds);
+    summary.info_row("equilibrium solve: viscous times of flow " + tag, e.fluid_time);
+    summary.error_row("equilibrium solve converged (1 = yes) " + tag, e.converged, 1, e.converged ? 0 : 1, 0);
+    summary.error_row("coupled time-stepping from the equilibrium: tip drift / L in 1 viscous time " + tag, e.drift, 0,
+                      e.drift, 1e-6);
+  }
+  write_equilibria(summary.options().out_dir, equilibria);
+  report_series(summary, "delta_eq", equilibrium_grids, delta_eq);
 
   // Full run: the thesis rule h = max(radius, dx) on the finer grids (h = dx below N = 60:
   // a thinner diffuse cilium on every grid, so not a convergence series of one problem).
@@ -198,6 +323,15 @@ int main(int argc, char** argv) {
       summary.info_row("tip deflection delta/L at t_end " + tag, g.at_window, g.seconds);
       summary.info_row("delta change against h=L/10 " + tag,
                        (g.at_window - runs[k].at_window) / runs[k].at_window);
+    }
+  // And what the delta width does to the equilibrium (the thinner IB cilium feels less drag,
+  // ~1/ln(L/h)): the thesis rule on N = 15 and 20 against h = L/10 on the same grid.
+  if (!summary.quick())
+    for (std::size_t k = 1; k < 3; ++k) {
+      const EquilibriumRun e = run_equilibrium(grids[k], 0.0, 1.0, equilibria[k - 1].profile, true);
+      const std::string tag = "N=" + std::to_string(e.n) + " h=dx (thesis rule)";
+      summary.info_row("equilibrium tip deflection delta_eq/L " + tag, e.deflection, e.seconds);
+      summary.info_row("delta_eq change against h=L/10 " + tag, (e.deflection - delta_eq[k]) / delta_eq[k]);
     }
   return summary.finish();
 }
