@@ -7,6 +7,19 @@
 
 namespace biofsi::structure::testing {
 
+// Unit length, bending stiffness and linear density; K_s = 1e3, a softening basal spring.
+inline FilamentParameters unit_filament(int segments, BaseCondition base) {
+  FilamentParameters p;
+  p.segments = segments;
+  p.length = 1.0;
+  p.bending = 1.0;
+  p.stretching = 1e3;
+  p.excess_linear_density = 1.0;
+  p.base = base;
+  p.spring = BasalSpring{1.0, -0.5, SpringUnits::MomentPerRadian};
+  return p;
+}
+
 // Hinged rope of length 1, linear density 1, hanging along -z under g = 10, released at
 // rest from the axially pre-stretched straight line at angle theta towards +x.
 inline FilamentParameters pendulum_parameters(int segments, double stretching, double bending) {

@@ -12,20 +12,9 @@
 
 using namespace biofsi::structure;
 using biofsi::structure::testing::relax;
+using biofsi::structure::testing::unit_filament;
 
 namespace {
-
-FilamentParameters unit_filament(int segments, BaseCondition base) {
-  FilamentParameters p;
-  p.segments = segments;
-  p.length = 1.0;
-  p.bending = 1.0;
-  p.stretching = 1e3;
-  p.excess_linear_density = 1.0;
-  p.base = base;
-  p.spring = BasalSpring{1.0, -0.5, SpringUnits::MomentPerRadian};
-  return p;
-}
 
 // Points on a circle of radius R through the base, tangent to the normal (z) there,
 // curving towards +x: X(s) = R (1 - cos(s/R), 0, sin(s/R)); centre (R, 0, 0).

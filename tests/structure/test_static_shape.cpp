@@ -12,11 +12,8 @@ using namespace biofsi::structure;
 namespace {
 
 FilamentParameters cantilever(int segments, BaseCondition base) {
-  FilamentParameters p;
-  p.segments = segments;
-  p.bending = 1.0;
+  FilamentParameters p = biofsi::structure::testing::unit_filament(segments, base);
   p.stretching = 1e4;
-  p.base = base;
   p.spring = BasalSpring{11.0, 5.0, SpringUnits::MomentPerRadian};  // k_r L / K_b = 11 (Table 4.1)
   p.spring_angle = SpringAngle::AtWall;
   return p;
