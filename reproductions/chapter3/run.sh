@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # make reproduce-chapter3 [PROFILE=quick|full]: the chapter-3 validations (3.1
-# Poiseuille, 3.2 pendulum, 3.3 oscillating sphere, 3.4 cilium grid study) from
+# Poiseuille, 3.2 pendulum, 3.3 oscillating sphere, 3.4 cilium grid study and its
+# equilibrium checked against the time-stepping) from
 # scratch, their summary table, and Fig. 3.1, 3.2b/c, 3.3b, 3.4b.
 #   quick  the reduced cases of `make test` (minutes)
 #   full   the `make validate` versions (the sphere and grid series: an hour or more)
@@ -17,7 +18,7 @@ case $profile in
   *) echo "reproduce-chapter3: PROFILE '$profile' must be quick or full" >&2; exit 2 ;;
 esac
 mkdir -p "$out"
-cases=(poiseuille pendulum sphere cilium_grid)
+cases=(poiseuille pendulum sphere cilium_grid cilium_equilibrium)
 rc=0
 for c in "${cases[@]}"; do
   start=$(date +%s)

@@ -33,7 +33,8 @@
 //    time-stepping started from the equilibrium must stay there: the tip drifts by less
 //    than 1e-6 L in one viscous time. Near it the transient relaxes with a time of ~170
 //    viscous times (N = 10: 1.3e-4 L per viscous time at 0.879 L, 400 viscous times in), so
-//    this holds delta_eq within ~2e-4 L of the time-stepping's limit (measured drift: 8e-9 L).
+//    this holds delta_eq within ~2e-4 L of the time-stepping's limit (measured drift: 8e-9 L);
+//    validate_cilium_equilibrium time-steps the vertical cilium towards it (1500 viscous times).
 // The tip series, the transient's final profiles and the equilibrium profiles go to
 // <out>/cilium_grid_tip.csv, cilium_grid_profile.csv and cilium_grid_equilibrium.csv
 // (paper-figures/chapter3.py draws Fig. 3.4b).
@@ -49,6 +50,7 @@
 
 #include "cilium/channel.hpp"
 #include "cilium/equilibrium.hpp"
+#include "grid_scene.hpp"
 #include "io/csv_writer.hpp"
 #include "summary.hpp"
 
@@ -60,11 +62,7 @@ using biofsi::cilium::Resolution;
 using biofsi::validation::Stopwatch;
 using biofsi::validation::Summary;
 
-constexpr int coarsest = 10;
-constexpr double coarsest_tau = 0.8;
-// The delta width held fixed in L across the grids, h = L / coarsest (one cell on the
-// coarsest grid, 3 on N = 30).
-constexpr double fixed_delta_width = 1.0 / coarsest;
+using namespace biofsi::validation::grid_scene;
 
 struct GridRun {
   int n = 0;
@@ -79,26 +77,6 @@ struct GridRun {
   double at_window = 0;
 };
 
-PhysicalParameters steady_flow() {
-  PhysicalParameters p;
-  p.reynolds_peak = 0.02;
-  p.womersley = 0.0;  // steady drive
-  return p;
-}
-
-// min_delta_width: h >= this many L (Resolution::min_delta_width); 0 is the thesis rule.
-Resolution grid(int n, double min_delta_width) {
-  Resolution r;
-  r.cells_per_length = n;
-  r.tau = 0.5 + (coarsest_tau - 0.5) * n / coarsest;  // dt/dx fixed
-  r.min_delta_width = min_delta_width;
-  return r;
-}
-
-double signed_tip_deflection(const CiliumChannel& channel, int n) {
-  return channel.filament().diagnostics().tip_deflection_signed / n;
-}
-
 Eigen::Matrix3Xd profile_over_length(const CiliumChannel& channel, int n) {
   const auto& x = channel.filament().positions();
   return (x.colwise() - x.col(0)) / double(n);
@@ -112,8 +90,7 @@ GridRun run_grid(int n, double viscous_times, int samples, double min_delta_widt
   g.h = channel.setup().h;
   g.tau = r.tau;
   g.cells = channel.setup().extent.cells();
-  const double nu = channel.setup().units.lattice_viscosity(), H = channel.setup().extent.nz;
-  g.steps = long(std::ceil(viscous_times * H * H / nu));
+  g.steps = steps_of(channel, viscous_times);
   const long every = std::max(1L, g.steps / samples);
   const Stopwatch clock;
   for (long done = 0; done < g.steps;) {
@@ -183,8 +160,7 @@ EquilibriumRun run_equilibrium(int n, double min_delta_width, double drift_windo
   e.converged = solved.converged;
   e.deflection = signed_tip_deflection(channel, n);
   e.profile = profile_over_length(channel, n);
-  const double nu = channel.setup().units.lattice_viscosity(), H = channel.setup().extent.nz;
-  channel.steps(long(std::ceil(drift_window * H * H / nu)));
+  channel.steps(steps_of(channel, drift_window));
   e.drift = std::abs(signed_tip_deflection(channel, n) - e.deflection);
   std::printf("  N = %2d equilibrium: delta/L = %.7f after %d iterations, %.2f viscous times, %.1f s; "
               "coupled time-stepping from it: drift %.1e L in %.1f viscous times\n",

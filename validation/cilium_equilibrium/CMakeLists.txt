@@ -1,0 +1,2 @@
+biofsi_validation_case(cilium_equilibrium LIBS biofsi_cilium)
+target_include_directories(validate_cilium_equilibrium PRIVATE ${PROJECT_SOURCE_DIR}/validation/cilium_grid)
