@@ -38,7 +38,7 @@
 // The tip series, the transient's final profiles and the equilibrium profiles go to
 // <out>/cilium_grid_tip.csv, cilium_grid_profile.csv and cilium_grid_equilibrium.csv
 // (paper-figures/chapter3.py draws Fig. 3.4b).
-//   quick: transient N = 10, 15, 20 over 2 viscous times, equilibrium N = 10;
+//   quick: transient N = 10, 15, 20 over 1 viscous time, equilibrium N = 10;
 //   full:  transient N = 10, 15, 20, 30 over 8, equilibrium N = 10, 15, 20, 30; and the
 //          thesis rule h = max(radius, dx) = dx: transient N = 15, 20, 30, equilibrium 15, 20.
 #include <algorithm>
@@ -231,7 +231,7 @@ void report_series(Summary& summary, const std::string& what, const std::vector<
   summary.info_row("Richardson-extrapolated " + what + " / L (last three grids; NaN: not monotone)", rich.value);
   // The differences must shrink (a converging series): order > 0.5 as a loose floor, unless
   // every change is already below 1e-3 of delta: with h fixed the transient's grids agree
-  // to ~1e-4 (measured: 1.6e-4 then 1.0e-4 at N = 10, 15, 20), where the sign of the change
+  // to ~1e-4 (measured at 1 viscous time: 3.1e-4 then 2.3e-5 at N = 10, 15, 20), where the sign of the change
   // is set by the O(ds^2) filament and tau-dependent terms and an order is not defined.
   if (largest_change < 1e-3) {
     summary.error_row("largest relative change of " + what + " between grids (converged below 1e-3)", largest_change,
@@ -247,7 +247,8 @@ void report_series(Summary& summary, const std::string& what, const std::vector<
 int main(int argc, char** argv) {
   Summary summary("cilium_grid", biofsi::validation::parse_options(argc, argv));
   const std::vector<int> grids = summary.quick() ? std::vector<int>{10, 15, 20} : std::vector<int>{10, 15, 20, 30};
-  const double window = summary.quick() ? 2.0 : 8.0;  // viscous times H^2 / nu
+  // quick: 1 viscous time (make test: the three grids take ~70 s of its ~400; 2 took ~140).
+  const double window = summary.quick() ? 1.0 : 8.0;  // viscous times H^2 / nu
   std::printf("cilium_grid: Re = 0.02 steady channel, %zu grids over %.0f viscous times, h = L/%d\n", grids.size(),
               window, coarsest);
   std::vector<GridRun> runs;
