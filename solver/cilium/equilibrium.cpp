@@ -57,7 +57,8 @@ public:
     Eigen::Matrix3Xd f(3, x.cols());
     const Eigen::Index last = x.cols() - 1;
     for (Eigen::Index i = 0; i <= last; ++i) {
-      const Eigen::Vector3d t = (x.col(std::min(i + 1, last)) - x.col(std::max<Eigen::Index>(i - 1, 0))).normalized();
+      const Eigen::Index ahead = std::min(i + 1, last), behind = std::max<Eigen::Index>(i - 1, 0);
+      const Eigen::Vector3d t = (x.col(ahead) - x.col(behind)).normalized();
       const double z = std::clamp(x(2, i) + 0.5, 0.0, height_);
       const Eigen::Vector3d u(u0_ * z * (2 * height_ - z) / (height_ * height_), 0, 0);
       const Eigen::Vector3d along = u.dot(t) * t;
@@ -107,8 +108,10 @@ EquilibriumResult solve_equilibrium(CiliumChannel& channel, const EquilibriumOpt
     it.residual = residual;
     out.history.push_back(it);
     if (options.progress)
-      std::fprintf(stderr, "equilibrium: iteration %3d  tip deflection %.7f L  residual %.2e L  fluid %.2f t_v  static %d it, residual %.1e\n", k,
-                   it.tip_deflection, residual, out.fluid_time, shape.iterations, shape.residual);
+      std::fprintf(stderr,
+                   "equilibrium: iteration %3d  tip deflection %.7f L  residual %.2e L  fluid %.2f t_v  "
+                   "static %d it, residual %.1e\n",
+                   k, it.tip_deflection, residual, out.fluid_time, shape.iterations, shape.residual);
     if (residual <= options.shape_tolerance) {
       out.converged = true;
       break;
