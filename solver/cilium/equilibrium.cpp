@@ -18,7 +18,7 @@ double largest_column(const Eigen::Matrix3Xd& m) { return m.colwise().norm().max
 // Steps the channel with the cilium held until the load is steady to `tolerance`
 // (relative change over one chunk); returns the viscous times taken.
 double settle_flow(CiliumChannel& channel, long chunk, double tolerance, Eigen::Matrix3Xd& load) {
-  const long start = channel.step_count();
+  const double start = channel.phase_time();  // viscous times for a steady drive
   for (long k = 0; k < chunk; ++k) channel.step_held();
   load = channel.cilium_load();
   for (;;) {
@@ -28,8 +28,7 @@ double settle_flow(CiliumChannel& channel, long chunk, double tolerance, Eigen::
     load = std::move(next);
     if (change <= tolerance) break;
   }
-  const double nu = channel.setup().units.lattice_viscosity(), h = channel.setup().extent.nz;
-  return double(channel.step_count() - start) * nu / (h * h);
+  return channel.phase_time() - start;
 }
 
 // The load model of the structure step: resistive-force theory (normal and tangential drag
@@ -120,8 +119,7 @@ EquilibriumResult solve_equilibrium(CiliumChannel& channel, const EquilibriumOpt
     Eigen::Matrix3Xd move = options.relaxation * (shape.positions - x);
     const double largest = largest_column(move) / length;
     if (largest > options.max_update) move *= options.max_update / largest;
-    x += move;
-    x.col(0) = channel.filament().parameters().base_position;
+    x += move;  // column 0 (the base) moves by exactly 0: both shapes start there
     channel.place_cilium(x);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,9 +1,9 @@
 #pragma once
 // The steady equilibrium of the cilium in a steady drive (the equilibrium profile and tip
 // deflection of the grid study, thesis 3.4 / Fig. 3.4b) without integrating its slow
-// approach: the cilium relaxes on the drag-over-stiffness time ~100 viscous times H^2/nu
-// (1e6-1e7 fluid steps per grid, validation/cilium_grid), while the flow around a cilium
-// held still settles within a few viscous times. A partitioned fixed-point iteration:
+// approach: the cilium relaxes on the drag-over-stiffness time, 80-300 viscous times H^2/nu
+// as it flattens (1e6-1e7 fluid steps per grid, validation/cilium_equilibrium), while the
+// flow around a cilium held still settles within a few viscous times. A partitioned fixed-point iteration:
 //   fluid      the cilium held still at X_k (eq. 66 with U = 0), the channel stepped until
 //              the hydrodynamic load on it is steady;
 //   structure  the static shape S(X_k) under that load, continued to nearby shapes by a
@@ -14,7 +14,8 @@
 // At the fixed point the cilium is at rest in a steady flow under the discrete equations
 // of the time-stepping coupling itself (ImmersedFilament: a filament at rest gives exactly
 // eq. 66 with U = 0 and f_elastic + load = 0), so it is the equilibrium the coupled run
-// tends to, not a model of it: validation/cilium_grid checks both on the coarsest grid.
+// tends to, not a model of it: validation/cilium_grid checks that the time-stepping stays
+// there on every grid, validation/cilium_equilibrium that it gets there on the coarsest.
 #include <vector>
 
 #include "cilium/channel.hpp"

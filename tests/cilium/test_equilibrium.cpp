@@ -1,5 +1,6 @@
 // The pieces of the steady coupled solve (cilium/equilibrium.hpp); the solve itself is
-// checked in validation/cilium_grid (the coupled time-stepping from it stays put).
+// checked in validation/cilium_grid (the coupled time-stepping from it stays put) and
+// validation/cilium_equilibrium (the time-stepping comes to it).
 #include <gtest/gtest.h>
 
 #include <stdexcept>

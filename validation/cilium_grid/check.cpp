@@ -28,7 +28,7 @@
 //    order.
 // 2. The equilibrium (the profile and tip deflection of Fig. 3.4b) by the steady coupled
 //    solve of cilium/equilibrium.hpp (the cilium held still while the flow settles, its
-//    static shape under that load, repeated: ~10-15 viscous times instead of ~1000), with
+//    static shape under that load, repeated: 9-10 viscous times instead of more than 1000), with
 //    the same per-grid rows. Checked against something it did not produce: the coupled
 //    time-stepping started from the equilibrium must stay there: the tip drifts by less
 //    than 1e-6 L in one viscous time. Near it the transient relaxes with a time of ~170
@@ -142,15 +142,16 @@ Eigen::Matrix3Xd resampled(const Eigen::Matrix3Xd& profile, int n, const Eigen::
   return x;
 }
 
-// start: the equilibrium profile of a coarser grid to begin from (grid sequencing: about
-// half the iterations of a start from the vertical cilium), or empty.
+// start: the equilibrium profile of a coarser grid to begin from (grid sequencing: 5
+// iterations at N = 15, 20, 30 against 8 from the vertical cilium; the flow's spin-up, ~2.5
+// viscous times, is not saved), or empty.
 EquilibriumRun run_equilibrium(int n, double min_delta_width, double drift_window, const Eigen::Matrix3Xd& start,
                                bool progress) {
   CiliumChannel channel(steady_flow(), grid(n, min_delta_width));
   const Stopwatch clock;
   if (start.cols() > 0) channel.place_cilium(resampled(start, n, channel.filament().parameters().base_position));
   biofsi::cilium::EquilibriumOptions options;
-  options.progress = progress;  // a line per iteration on stderr (N = 30: ~2 min each)
+  options.progress = progress;  // a line per iteration on stderr (N = 30: 856 s in all)
   const auto solved = biofsi::cilium::solve_equilibrium(channel, options);
   EquilibriumRun e;
   e.n = n;
@@ -191,11 +192,13 @@ Richardson richardson(const double h[3], const double d[3]) {
   return {d[2] - c * std::pow(h[2], p), p};
 }
 
-void write_equilibria(const std::string& dir, const std::vector<EquilibriumRun>& runs) {
-  biofsi::io::CsvWriter prof(dir + "/cilium_grid_equilibrium.csv", {"N", "s_over_L", "x_over_L", "z_over_L"});
-  for (const auto& e : runs)
-    for (Eigen::Index i = 0; i < e.profile.cols(); ++i)
-      prof.row({double(e.n), double(i) / e.n, e.profile(0, i), e.profile(2, i)});
+// One profile per run (GridRun or EquilibriumRun: n and profile), as N, s/L, x/L, z/L rows.
+template <class Run>
+void write_profiles(const std::string& file, const std::vector<Run>& runs) {
+  biofsi::io::CsvWriter prof(file, {"N", "s_over_L", "x_over_L", "z_over_L"});
+  for (const auto& r : runs)
+    for (Eigen::Index i = 0; i < r.profile.cols(); ++i)
+      prof.row({double(r.n), double(i) / r.n, r.profile(0, i), r.profile(2, i)});
 }
 
 void write_series(const std::string& dir, const std::vector<GridRun>& runs) {
@@ -203,10 +206,7 @@ void write_series(const std::string& dir, const std::vector<GridRun>& runs) {
   biofsi::io::CsvWriter tip(dir + "/cilium_grid_tip.csv", {"N", "t_viscous", "tip_deflection_over_L"});
   for (const auto& g : runs)
     for (std::size_t k = 0; k < g.t.size(); ++k) tip.row({double(g.n), g.t[k], g.deflection[k]});
-  biofsi::io::CsvWriter prof(dir + "/cilium_grid_profile.csv", {"N", "s_over_L", "x_over_L", "z_over_L"});
-  for (const auto& g : runs)
-    for (Eigen::Index i = 0; i < g.profile.cols(); ++i)
-      prof.row({double(g.n), double(i) / g.n, g.profile(0, i), g.profile(2, i)});
+  write_profiles(dir + "/cilium_grid_profile.csv", runs);
 }
 
 // The rows of one grid series of delta/L: the relative change between successive grids
@@ -247,7 +247,8 @@ void report_series(Summary& summary, const std::string& what, const std::vector<
 int main(int argc, char** argv) {
   Summary summary("cilium_grid", biofsi::validation::parse_options(argc, argv));
   const std::vector<int> grids = summary.quick() ? std::vector<int>{10, 15, 20} : std::vector<int>{10, 15, 20, 30};
-  // quick: 1 viscous time (make test: the three grids take ~70 s of its ~400; 2 took ~140).
+  // quick: 1 viscous time (the three grids 27 s alone; the whole quick case took 80 s in a
+  // fresh-clone make test, against 182 s with 2 viscous times).
   const double window = summary.quick() ? 1.0 : 8.0;  // viscous times H^2 / nu
   std::printf("cilium_grid: Re = 0.02 steady channel, %zu grids over %.0f viscous times, h = L/%d\n", grids.size(),
               window, coarsest);
@@ -288,7 +289,7 @@ int main(int argc, char** argv) {
     summary.error_row("coupled time-stepping from the equilibrium: tip drift / L in 1 viscous time " + tag, e.drift, 0,
                       e.drift, 1e-6);
   }
-  write_equilibria(summary.options().out_dir, equilibria);
+  write_profiles(summary.options().out_dir + "/cilium_grid_equilibrium.csv", equilibria);
   report_series(summary, "delta_eq", equilibrium_grids, delta_eq);
 
   // Full run: the thesis rule h = max(radius, dx) on the finer grids (h = dx below N = 60:
