@@ -165,6 +165,8 @@ def bending_rows(groups):
         seeds = f"{ns} + {nk}"
         ratio_row.reproduced, ratio_row.ci95, ratio_row.seeds = fmt(ratio) or ("inf" if ms > 0 else ""), fmt(ci), seeds
         ratio_row.agreement = verdict(np.isfinite(ratio) and close_to(2.04, ratio, ci, factor=MEAN_BOND_FACTOR))
+        if ms == 0 and mk == 0:  # 0 / 0: neither cell bonded, so the claim is not tested (the mean rows say so)
+            ratio_row.reproduced, ratio_row.agreement = "0 / 0", "n/a (no bond in either case)"
         difference = max_speed_difference(soft, stiff)
         speed_row.reproduced, speed_row.seeds = fmt(difference), seeds
         speed_row.agreement = verdict(np.isfinite(difference) and difference < SPEED_OVERLAP)

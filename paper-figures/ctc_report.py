@@ -5,7 +5,7 @@ import math
 import os
 
 
-from ctc_runs import (PARAMETERS_HPP, ROOT, SWEEP_CONF, VESSEL_HPP, failed_runs, profile_seeds)
+from ctc_runs import (PARAMETERS_HPP, ROOT, SWEEP_CONF, VESSEL_HPP, failed_runs, profile_seeds, runs_in)
 from ctc_compare import AGREES, DIFFERS, RULES, fmt
 
 # ----------------------------------------------------------------------------------------------
@@ -88,9 +88,9 @@ def runs_section(out, groups, expected_seeds, failed):
         parts.append(f"Not (yet) there: {', '.join(missing)}.")
     if failed:
         parts += failed_table(out, failed)
-    stopped = os.path.join(out, "stopped")
-    if os.path.isdir(stopped):  # runs ended by hand (kill) before run.max_time, without a summary
-        parts += [""] + failed_table(out, sorted(os.listdir(stopped)), "stopped",
+    stopped = runs_in(out, "stopped")
+    if stopped:  # runs ended by hand (kill) before run.max_time, without a summary
+        parts += [""] + failed_table(out, stopped, "stopped",
                                      "Runs stopped by hand before they ended (OUT/stopped/<run>/; no summary.csv, "
                                      "so not in the table below; their partial series are drawn nowhere):")
     if any(r.archived for runs in groups.values() for r in runs):

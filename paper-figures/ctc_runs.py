@@ -163,9 +163,14 @@ def find_runs(out, cases, archive=None):
     return groups
 
 
+def runs_in(out, folder):
+    """The run folders in OUT/<folder>/ (failed/ or stopped/), not the logs kept beside them."""
+    path = os.path.join(out, folder)
+    return sorted(e for e in os.listdir(path) if os.path.isdir(os.path.join(path, e))) if os.path.isdir(path) else []
+
+
 def failed_runs(out):
-    folder = os.path.join(out, "failed")
-    return sorted(os.listdir(folder)) if os.path.isdir(folder) else []
+    return runs_in(out, "failed")
 
 
 # ----------------------------------------------------------------------------------------------
