@@ -8,6 +8,14 @@
 
 namespace biofsi::dpd {
 
+// The minimum image of one separation component: d - L nearbyint(d / L) with the inverse
+// period 1/L on a periodic axis and 0 on the others (d unchanged, no branch), so the same
+// expression serves the vectorised loops of the list build and the pair kernel.
+// nearbyint rounds half to even, symmetrically: the image of -d is exactly minus that of d.
+inline double periodic_image(double d, double length, double inverse_period) {
+  return d - length * std::nearbyint(d * inverse_period);
+}
+
 struct Box {
   Vec3 length = Vec3::Ones();
   std::array<bool, 3> periodic{true, true, true};
@@ -16,11 +24,10 @@ struct Box {
   Box(const Vec3& length, std::array<bool, 3> periodic = {true, true, true});
 
   double volume() const { return length.prod(); }
-  // 1/L on periodic axes, 0 otherwise: d - L * nearbyint(d / L) is then the minimum image
-  // on periodic axes and d unchanged on the others, without a branch in the pair loop.
+  // 1/L on periodic axes, 0 otherwise (the inverse period of periodic_image).
   double inverse_period(int axis) const { return periodic[axis] ? 1.0 / length[axis] : 0.0; }
   Vec3 minimum_image(Vec3 d) const {
-    for (int a = 0; a < 3; ++a) d[a] -= length[a] * std::nearbyint(d[a] * inverse_period(a));
+    for (int a = 0; a < 3; ++a) d[a] = periodic_image(d[a], length[a], inverse_period(a));
     return d;
   }
   // Maps a position into [0, L) on every periodic axis.

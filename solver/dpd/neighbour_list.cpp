@@ -78,10 +78,8 @@ void squared_distances(const double* xs, const double* ys, const double* zs, std
   const double Lx = box.length.x(), Ly = box.length.y(), Lz = box.length.z();
   const double ix = box.inverse_period(0), iy = box.inverse_period(1), iz = box.inverse_period(2);
   for (std::size_t k = 0; k < n; ++k) {
-    double dx = r.x() - xs[k], dy = r.y() - ys[k], dz = r.z() - zs[k];
-    dx -= Lx * std::nearbyint(dx * ix);
-    dy -= Ly * std::nearbyint(dy * iy);
-    dz -= Lz * std::nearbyint(dz * iz);
+    const double dx = periodic_image(r.x() - xs[k], Lx, ix), dy = periodic_image(r.y() - ys[k], Ly, iy),
+                 dz = periodic_image(r.z() - zs[k], Lz, iz);
     d2[k] = dx * dx + dy * dy + dz * dz;
   }
 }

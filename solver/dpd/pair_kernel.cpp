@@ -22,6 +22,7 @@ namespace {
 // thread count.
 constexpr int kForceLanes = 4;
 constexpr std::uint32_t kChunk = 64;  // list entries per distance pass (a multiple of kPadding)
+static_assert(kChunk % NeighbourList::kPadding == 0, "a chunk holds whole padded blocks");
 using ForceLanes = Eigen::Array<double, kForceLanes, 1>;
 
 // The pairs of one chunk inside r_c: separations r_i - r_j (minimum image) and j.
@@ -43,11 +44,8 @@ void keep_near(std::size_t i, const std::uint32_t* nb, std::uint32_t len, const 
   double dx[kChunk], dy[kChunk], dz[kChunk], r2[kChunk];
   for (std::uint32_t k = 0; k < len; ++k) {
     const std::uint32_t j = nb[k];
-    double sx = xi - x[j], sy = yi - y[j], sz = zi - z[j];
-    // Minimum image (ix = 0 on non-periodic axes); rint rounds half to even, symmetrically.
-    sx -= Lx * std::rint(sx * ix);
-    sy -= Ly * std::rint(sy * iy);
-    sz -= Lz * std::rint(sz * iz);
+    const double sx = periodic_image(xi - x[j], Lx, ix), sy = periodic_image(yi - y[j], Ly, iy),
+                 sz = periodic_image(zi - z[j], Lz, iz);
     dx[k] = sx, dy[k] = sy, dz[k] = sz, r2[k] = sx * sx + sy * sy + sz * sz;
   }
   std::uint32_t m = 0;
