@@ -4,7 +4,7 @@
 # Usage: validation/bench/run.sh BUILD_DIR OUT_DIR [LAMMPS]
 #   BUILD_DIR  the CMake build folder (configured with -DBIOFSI_WITH_PALABOS_BENCH=ON
 #              for the Palabos rows)
-#   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, machine.txt, *.log, lbm.png/.pdf
+#   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, dpd_ratios.csv, machine.txt, *.log, lbm.png/.pdf
 #   LAMMPS     optional path to an lmp binary with pair_style dpd
 # Environment (optional): BENCH_SIZE (128), BENCH_SIZE2 (100), PALABOS_RANKS ("1 2"),
 #   PALABOS_ARGS, MPIRUN (mpirun), STREAM_STATISTIC (median; "best" = STREAM's own
@@ -222,22 +222,50 @@ elif ! "$lammps" -h 2>/dev/null | sed -n '/Pair styles:/,/Bond styles:/p' | grep
 else
   input=$out/lammps_dpd.in
   write_lammps_input "$input"
+  # LAMMPS_REPEATS runs per rank count (default 3), their median, as biofsi's rows are the
+  # median of its repeats: one run on this shared machine varies by up to 30 %.
   for r in 1 2; do
     log=$out/lammps_dpd_np$r.log
-    if OMP_NUM_THREADS=1 "$mpirun_cmd" "${mpirun_flags[@]}" -np "$r" "$lammps" -in "$input" \
-         -log none > "$log" 2>&1; then
-      # Last "Loop time of X on R procs for S steps with N atoms" = the timed run.
-      awk -v r="$r" -v OFS=, '/^Loop time of/ { t = $4; s = $9; n = $12 }
-        END { if (t > 0) print "lammps", n, r, sprintf("%.4g", n * s / t) }' "$log" >> "$out/dpd.csv"
-    else
-      fail "LAMMPS DPD on $r ranks" "$(basename "$log")"
-    fi
+    : > "$log"
+    for ((k = 0; k < ${LAMMPS_REPEATS:-3}; ++k)); do
+      OMP_NUM_THREADS=1 "$mpirun_cmd" "${mpirun_flags[@]}" -np "$r" "$lammps" -in "$input" \
+        -log none >> "$log" 2>&1 || { fail "LAMMPS DPD on $r ranks" "$(basename "$log")"; break; }
+    done
+    # Each run's last "Loop time of X on R procs for S steps with N atoms" = its timed run.
+    awk -v OFS=, '
+      /^Loop time of/ { t = $4; s = $9; n = $12 }
+      /^Total wall time/ && t > 0 { print n, n * s / t; t = 0 }' "$log" | sort -t, -k2,2g |
+      awk -F, -v r="$r" -v OFS=, '{ n = $1; rate[NR] = $2 }
+        END {
+          if (NR == 0) exit
+          m = NR % 2 ? rate[(NR + 1) / 2] : (rate[NR / 2] + rate[NR / 2 + 1]) / 2
+          print "lammps", n, r, sprintf("%.4g", m)
+        }' >> "$out/dpd.csv"
   done
 fi
 if [[ $(wc -l < "$out/dpd.csv") -gt 1 ]]; then
   echo
   echo "== DPD, 81000 particles (particle steps per second)"
   column -t -s, "$out/dpd.csv" 2>/dev/null || cat "$out/dpd.csv"
+fi
+# biofsi on T threads against LAMMPS on T MPI ranks, from the same run; the target
+# (issue 5: >= 3.0e6 particle steps/s) is for biofsi at T = 2.
+echo "threads,biofsi,lammps,ratio,target,meets_target" > "$out/dpd_ratios.csv"
+awk -F, -v OFS=, '
+  NR > 1 { rate[$1 "," $3] = $4; threads[$3] = 1 }
+  END {
+    for (t in threads) {
+      b = rate["biofsi," t]; l = rate["lammps," t]
+      if (b == "") continue
+      r = l == "" ? "-" : sprintf("%.2f", b / l)
+      meets = t == 2 ? (b >= 3.0e6 ? "yes" : "no") : "-"
+      print t, b, (l == "" ? "-" : l), r, (t == 2 ? "3.0e6" : "-"), meets
+    }
+  }' "$out/dpd.csv" | sort -t, -k1,1n >> "$out/dpd_ratios.csv"
+if [[ $(wc -l < "$out/dpd_ratios.csv") -gt 1 ]]; then
+  echo
+  echo "== DPD: biofsi (T threads) / LAMMPS (T MPI ranks); target at T = 2: biofsi >= 3.0e6"
+  column -t -s, "$out/dpd_ratios.csv" 2>/dev/null || cat "$out/dpd_ratios.csv"
 fi
 
 # --- 5. figure -----------------------------------------------------------------------
