@@ -223,7 +223,7 @@ else
   input=$out/lammps_dpd.in
   write_lammps_input "$input"
   # LAMMPS_REPEATS runs per rank count (default 3), their median, as biofsi's rows are the
-  # median of its repeats: one run on this shared machine varies by up to 30 %.
+  # median of its repeats: single runs on 2 ranks gave 1.83 and 2.35e6 here (session 11).
   for r in 1 2; do
     log=$out/lammps_dpd_np$r.log
     : > "$log"
