@@ -2,13 +2,17 @@
 # Writes OUTPUT, the definition of biofsi::app::git_revision(), at every build (not only at
 # configure time, which left runs labelled with the revision the build folder was configured
 # at); the file is rewritten only when the text changes, so an unchanged revision rebuilds
-# nothing. "-dirty" marks uncommitted changes to tracked files.
+# nothing. "-dirty" marks uncommitted changes to tracked files, except the reproduction reports
+# and the chapter 6 run archive: the reproduce/archive targets rewrite those themselves, so a
+# second sweep in a clean clone would otherwise label the unchanged program "dirty".
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${SOURCE_DIR}
                 OUTPUT_VARIABLE revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT revision)
   set(revision "unknown")
 else()
-  execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SOURCE_DIR}
+  execute_process(COMMAND git status --porcelain --untracked-files=no -- .
+                          ":(exclude)reproductions/*REPORT.md" ":(exclude)reproductions/chapter6/runs"
+                  WORKING_DIRECTORY ${SOURCE_DIR}
                   OUTPUT_VARIABLE changes OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(changes)
     string(APPEND revision "-dirty")
