@@ -33,10 +33,10 @@ int cilium_command(const CommandLine& cl) {
   c.control.resume = cl.resume.has_value();
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
   std::printf("biofsi cilium: %d x %d x %d cells, tau %.3g, dx %.3g m, dt %.3g s, %.0f steps per period,"
-              " h = %.2f cells; cost up to %.3g cell updates (%d periods)\n",
+              " h = %.2f cells; cost up to %.3g cell updates (%d periods; the reference is one %d-cell column)\n",
               s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
-              double(s.extent.cells()) * s.period * c.control.max_periods * (c.control.reference ? 2 : 1),
-              c.control.max_periods);
+              double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period * c.control.max_periods,
+              c.control.max_periods, s.extent.nz);
   std::fflush(stdout);
   io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume)
                                    : io::RunDirectory::create(cl.results, scene,

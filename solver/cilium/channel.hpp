@@ -4,7 +4,10 @@
 // steady drive as the coupling's background force, and the immersed filament
 // coupled in the order of thesis Fig. 2.7. Without the cilium the same
 // channel runs the uniform-force kernel (no IB work at all): the reference
-// for the WSS and OSI comparisons.
+// for the WSS and OSI comparisons. That flow is homogeneous in x and y
+// (periodic sides, uniform drive, uniform start), so by default it is one
+// 1 x 1 x nz column, which carries it whole at 1/(nx ny) of the box's cost
+// (tests/cilium/test_channel.cpp: the column equals the full box to round-off).
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -16,9 +19,14 @@
 
 namespace biofsi::cilium {
 
+// The footprint of a channel without the cilium: the 1 x 1 x nz column, or
+// the cilium's whole box. A channel with the cilium always has the whole box.
+enum class Footprint { column, full_box };
+
 class CiliumChannel {
 public:
-  CiliumChannel(const PhysicalParameters& physical, const Resolution& resolution);
+  CiliumChannel(const PhysicalParameters& physical, const Resolution& resolution,
+                Footprint without_cilium = Footprint::column);
 
   const LatticeSetup& setup() const { return setup_; }
   const PhysicalParameters& physical() const { return physical_; }

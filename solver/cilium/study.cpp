@@ -275,6 +275,7 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   v["osi_min"] = *std::min_element(osi.begin(), osi.end());
   v["steps_per_period"] = T;
   v["cells"] = double(setup.extent.cells());
+  if (reference) v["reference_cells"] = double(reference->setup().extent.cells());
   v["tau"] = resolution.tau;
   v["cells_per_length"] = resolution.cells_per_length;
   v["filament_substeps_last"] = double(channel.last_substeps());

@@ -1,6 +1,7 @@
 #pragma once
 // One case of the chapter-4/5 studies: the cilium channel and, beside it, the
-// same channel without the cilium (the WSS/OSI reference), run cycle by cycle
+// same channel without the cilium (the WSS/OSI reference: one 1 x 1 x nz
+// column, which carries that x-y homogeneous flow whole), run cycle by cycle
 // until the flapping is periodic: the tip-deflection trajectory of a cycle
 // differs from the previous one by less than `periodic_tolerance` of its
 // amplitude (or `max_periods` is reached; the summary says which). The last
