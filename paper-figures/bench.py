@@ -1,5 +1,5 @@
 """Bar chart of `make bench`: MLUPS per LBM kernel, biofsi against Palabos, with
-the memory roofline (issue 2, section 5; DESIGN.md "Performance model").
+the memory roofline (the performance model that validation/bench/run.sh prints).
 
 Usage: /usr/bin/python3 paper-figures/bench.py OUT_DIR
 Reads OUT_DIR/lbm.csv (code,kernel,precision,cells,threads,mlups,roofline_fraction)

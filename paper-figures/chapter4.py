@@ -81,7 +81,8 @@ def setup_section(cmp, cases):
                 f"Table 4.1 alpha; applied value (spring_quadratic = {case.scene.get('cilium.spring_quadratic', '?')}): "
                 "as printed the cilium collapsed onto the wall in the first period (see the facts above)", sec)
         cmp.add("cells_per_length", case.name, 60, case.value("cells_per_length"),
-                "thesis 3.4/ERRATA: dx = L/60 = cilium radius; quick/smoke: 10", sec)
+                "thesis 3.4: dx = L/60 = cilium radius (INTERPRETATIONS.md: Cilium: grid unit of the grid "
+                "study); quick/smoke: 10", sec)
         cmp.add("linear_density_kg_per_m", case.name, 8.72e-12,
                 (case.param("cilium.density") - case.param("fluid.density")) * np.pi * case.param("cilium.diameter") ** 2 / 4,
                 "Table 4.1 prints 8.72e-12; run: excess (rho_c - rho) pi d^2/4 (linear_density = excess)", sec)
@@ -562,29 +563,31 @@ def scalar_figures(cases, out):
 FACTS = """\
 ## Known differences of this reproduction (read before the table)
 
-* **Resolution.** The quick and smoke profiles use 10 cells per cilium length (dx = 0.6 um for L = 6 um);
-  the thesis uses 60 (dx = 0.1 um = the cilium radius, ERRATA 'Grid study'). The IB delta width is
-  h = max(radius, dx) = dx, so at 10 cells per L the delta is 6 times the cilium radius: the IB cilium is
-  hydrodynamically thicker. Slender-body drag per length goes like 4 pi mu U / (ln(L/h) + c), so a 6x
-  larger h raises the drag by roughly ln(60)/ln(10) ~ 1.8 at most (less with the constant), which pushes the
-  deflection, curvature and WSS decrease up and the phase lags towards the stiffer/drag-dominated values.
-  Measured on the steady grid-study scene (Re 0.02, `validate_cilium_grid`, full): halving h from L/10 to
-  L/20 on the N = 20 grid lowers the equilibrium tip deflection by 2.5 % (L/15 on N = 15: -1.5 %) and raises
-  the deflection 8 viscous times into the transient by 1.7 %: for a cilium bent nearly flat (0.89 L) the
-  deflection moves far less than the drag. The oscillating baseline itself at 10, 15 and 20 cells per L:
-  `reproductions/chapter4/resolution/REPORT.md` (`make reproduce-chapter4-resolution`), every baseline row
-  per resolution with its verdict.
-  The MTS location is only resolved to 1/N = 0.1 L. cells_per_length counts cells per cilium length, so in
-  the L* sweep dx = L/10 is 0.4, 0.6 and 0.8 um (h = 4, 6 and 8 radii) for L* = 1/6, 1/4, 1/3: the three
-  lengths are not at the same physical resolution (the box is 12 um high in all of them).
-* **Lattice.** tau = 2 with MRT and the 'magic' relaxation rates, so that the half-way bounce-back wall
-  sits exactly half-way for any tau (ERRATA Poiseuille). Chapter 5 uses BGK as in the thesis.
-* **Basal spring (eq. 104, ERRATA 'Cilium').** M = L (k theta + |alpha| theta |theta|): k and alpha read as
-  'force at the cilium length' (force_at_length units; read as N m/rad the base would be clamped,
-  k L / K_b ~ 2e6), and the quadratic term taken as STIFFENING, chosen by comparison with the thesis: with
-  alpha < 0 as printed the moment turns over at 2.6 deg and the cilium collapsed onto the wall in the first
-  period; alpha = 0 gives about +-28 deg basal rotation; the stiffening choice gives about +-10 deg at
-  10 cells per L against the thesis's +-14.2 deg (solver/cilium/parameters.hpp).
+* **Resolution.** The quick and smoke profiles use 10 cells per cilium length (dx = 0.6 um for L = 6 um); the
+  thesis uses 60 (dx = 0.1 um = the cilium radius; reproductions/INTERPRETATIONS.md, "Cilium: grid unit of the
+  grid study"). The IB delta width is h = max(radius, dx) = dx, so at 10 cells per L the delta is 6 times the
+  cilium radius: the IB cilium is hydrodynamically thicker. Slender-body drag per length goes like 4 pi mu U /
+  (ln(L/h) + c), so a 6x larger h raises the drag by roughly ln(60)/ln(10) ~ 1.8 at most (less with the
+  constant), which pushes the deflection, curvature and WSS decrease up and the phase lags towards the
+  stiffer/drag-dominated values. Measured on the steady grid-study scene (Re 0.02, `validate_cilium_grid`,
+  full): halving h from L/10 to L/20 on the N = 20 grid lowers the equilibrium tip deflection by 2.5 % (L/15
+  on N = 15: -1.5 %) and raises the deflection 8 viscous times into the transient by 1.7 %: for a cilium bent
+  nearly flat (0.89 L) the deflection moves far less than the drag. The oscillating baseline itself at 10, 15
+  and 20 cells per L: `reproductions/chapter4/resolution/REPORT.md` (`make reproduce-chapter4-resolution`),
+  every baseline row per resolution with its verdict. The MTS location is only resolved to 1/N = 0.1 L.
+  cells_per_length counts cells per cilium length, so in the L* sweep dx = L/10 is 0.4, 0.6 and 0.8 um (h = 4,
+  6 and 8 radii) for L* = 1/6, 1/4, 1/3: the three lengths are not at the same physical resolution (the box is
+  12 um high in all of them).
+* **Lattice.** tau = 2 with MRT and the 'magic' relaxation rates, so that the half-way bounce-back wall sits
+  exactly half-way for any tau (reproductions/INTERPRETATIONS.md, "LBM: MRT relaxation rates and the magic
+  wall"). Chapter 5 uses BGK as in the thesis.
+* **Basal spring (eq. 104; reproductions/INTERPRETATIONS.md, "Cilium: basal spring units" and "Cilium: sign of
+  the quadratic spring term").** M = L (k theta + |alpha| theta |theta|): k and alpha read as 'force at the
+  cilium length' (force_at_length units; read as N m/rad the base would be clamped, k L / K_b ~ 2e6), and the
+  quadratic term taken as STIFFENING, chosen by comparison with the thesis: with alpha < 0 as printed the
+  moment turns over at 2.6 deg and the cilium collapsed onto the wall in the first period; alpha = 0 gives
+  about +-28 deg basal rotation; the stiffening choice gives about +-10 deg at 10 cells per L against the
+  thesis's +-14.2 deg (solver/cilium/parameters.hpp).
 * **Linear density.** The excess density rho_d = (rho_c - rho) pi d^2 / 4 = 3.46e-12 kg/m (eq. 50 has the
   excess on its left-hand side; Table 4.1 prints 8.72e-12, which matches neither).
 * **K_s = 1e-7 N** (stretching stiffness, not given in the thesis): keeps the stretch below 0.5 %.

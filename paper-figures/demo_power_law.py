@@ -4,8 +4,9 @@ n = 0.5, 1.0, 1.5 from `biofsi run` against the analytic profile (eq. 115)
     U(z) = (f/m)^(1/n) n/(n+1) [ (D/2)^((n+1)/n) - |D/2 - z'|^((n+1)/n) ],
 
 z' = z + 1/2 (half-way bounce-back walls at z' = 0 and D), f the force per
-unit mass (ERRATA eq. 108/115). n, m and f are read from each run's resolved
-scene.ini, so the curve is the one the run was set up for.
+unit mass (reproductions/INTERPRETATIONS.md, "Power-law: channel profile (eq. 115)").
+n, m and f are read from each run's resolved scene.ini, so the curve is the one
+the run was set up for.
 
 usage: /usr/bin/python3 paper-figures/demo_power_law.py RESULTS_DIR
 (RESULTS_DIR holds power_law_channel/n0.5, n1.0, n1.5 as reproductions/demo.sh makes them)

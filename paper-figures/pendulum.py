@@ -3,7 +3,8 @@
 Reads what `validate_pendulum` wrote (default results/validation):
   pendulum_swing.csv  profiles over one cycle, K_b = 1e-3, theta = 0.15 pi  -> Fig. 3.2b
   pendulum_tip.csv    tip x-displacement, K_b = 0, theta = 0.01, numeric for each N_b
-                      and the eq. 96 series (ERRATA time factor)            -> Fig. 3.2c
+                      and the eq. 96 series (its time factor restored:
+                      INTERPRETATIONS.md, Pendulum: eq. 96 time factor)    -> Fig. 3.2c
 and writes results/figures/pendulum_swing.{png,pdf} and pendulum_tip.{png,pdf}.
 
 Run with /usr/bin/python3 paper-figures/pendulum.py [--results DIR] [--out DIR].

@@ -1,4 +1,5 @@
-"""The microvessels of thesis chapter 6 (Fig. 6.1 is missing in the thesis; ERRATA): the
+"""The microvessels of thesis chapter 6 (Fig. 6.1 is missing in the thesis;
+reproductions/INTERPRETATIONS.md, "Vessel: centreline of Fig. 6.1"): the
 centreline and the tube walls in the centreline plane (front view, y-z), one panel per CSV.
 
 The CSVs come from biofsi::geometry::write_centreline_csv (solver/geometry/centreline_csv.hpp);

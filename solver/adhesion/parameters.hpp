@@ -11,7 +11,8 @@
 
 namespace biofsi::adhesion {
 
-// Rupture-rate law. ERRATA (eq. 91/92): as printed, both rates depend on (l_b - l_b0)^2
+// Rupture-rate law (eq. 91/92; INTERPRETATIONS.md: Adhesion: rate laws (eq. 91/92)): as
+// printed, both rates depend on (l_b - l_b0)^2
 // (Dembo et al. 1988, the form of the thesis); Bell (1978) is the common alternative for
 // rupture and is offered as an option.
 enum class RuptureLaw {

@@ -9,7 +9,8 @@
 //    stress of a plane Poiseuille flow (the thesis recommends interpolating to
 //    the wall, ref. [118]).
 //  - The WSS vector is the tangential part of the traction T = sigma n,
-//    tau = T - (T.n) n (eq. 48; eq. 49 with its typo corrected, ERRATA),
+//    tau = T - (T.n) n (eq. 48; eq. 49 with its typo corrected,
+//    INTERPRETATIONS.md: WSS: eq. 49 typo),
 //    n the unit normal pointing into the fluid, so a flow along +x gives a
 //    positive x component on both walls. The pressure part of sigma is normal
 //    and drops out.

@@ -28,7 +28,8 @@ io::SceneSchema make_schema() {
       .real("cilium.diameter", 0.2e-6, "m", "cilium diameter d; h = max(d/2, dx) (eq. 74)", Range::positive())
       .real("cilium.density", 1110.0, "kg/m^3", "cilium density rho_c (Table 4.1)", Range::positive())
       .choice("cilium.linear_density", "excess", {"excess", "printed", "total"},
-              "rho_d of eq. 50: (rho_c - rho) pi d^2/4, Table 4.1's 8.72e-12 kg/m, or rho_c pi d^2/4 (ERRATA)")
+              "rho_d of eq. 50: (rho_c - rho) pi d^2/4, Table 4.1's 8.72e-12 kg/m, or rho_c pi d^2/4 "
+              "(INTERPRETATIONS.md: Cilium: linear density)")
       .real("cilium.bending", 1.5e-23, "N m^2", "bending rigidity K_b (Table 4.1)", Range::positive())
       .real("cilium.stretching", 1e-7, "N", "stretching coefficient K_s (eq. 51; not in the thesis)",
             Range::positive())
@@ -36,7 +37,8 @@ io::SceneSchema make_schema() {
             Range::at_least(0))
       .real("cilium.spring_alpha", -1e-10, "N/rad^2", "basal spring alpha (Resnick)")
       .choice("cilium.spring_units", "force_at_length", {"force_at_length", "moment_per_radian"},
-              "M = L (k theta + alpha theta|theta|), or M = k theta + ... with k in N m/rad (ERRATA)")
+              "M = L (k theta + alpha theta|theta|), or M = k theta + ... with k in N m/rad "
+              "(INTERPRETATIONS.md: Cilium: basal spring units)")
       .choice("cilium.spring_quadratic", "stiffening", {"as_printed", "stiffening", "none"},
               "the alpha term: as printed (softening for alpha < 0), |alpha| (stiffening), or none")
       .integer("resolution.cells_per_length", 20, "cells", "N = L / dx; ds = dx; W_d and H_d must be whole cells",

@@ -24,7 +24,8 @@ io::SceneSchema make_schema() {
             Range::at_least(0))
       .real("fluid.number_density", 3.0, "", "DPD number density n", Range::positive())
       .real("fluid.repulsion", 25.0, "", "a_ij of eq. 78 (all fluid pairs)", Range::at_least(0))
-      .real("fluid.friction", 4.5, "", "gamma of eq. 79 (all fluid pairs); eta = 1.43 with n = 3 (ERRATA)",
+      .real("fluid.friction", 4.5, "", "gamma of eq. 79 (all fluid pairs); eta = 1.43 with n = 3 "
+            "(INTERPRETATIONS.md: DPD: number density and viscosity)",
             Range::positive())
       .real("fluid.kBT", 1.0, "", "k_B T (Table 6.1)", Range::positive())
       .real("fluid.dt", 2.5e-4, "", "time step (Table 6.1)", Range::between(1e-6, 0.01))

@@ -103,7 +103,7 @@ double largest_prescribed_speed(const FluidCase& c) {
 
 // The peak of the steady flow the force drives between plates D apart:
 // Poiseuille u0 = a D^2 / (8 nu), or the power-law centre speed of eq. 115,
-// with a = |F| / rho_0 the acceleration (ERRATA eq. 108/115).
+// with a = |F| / rho_0 the acceleration (INTERPRETATIONS.md: Power-law: channel profile (eq. 115)).
 double channel_peak_velocity(const FluidCase& c, double D) {
   const double a = c.forcing.peak_magnitude() / c.reference_density;
   if (c.setup.viscosity == lbm::Viscosity::newtonian) {

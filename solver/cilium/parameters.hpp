@@ -7,7 +7,8 @@
 // Re_peak = u0 D / nu and Wo = D sqrt(2 pi f / nu) (eq. 100). A steady drive
 // (the grid study of 3.4) uses the same A without the sine.
 //
-// Choices where the thesis is ambiguous (ERRATA "Cilium"), all options here:
+// Choices where the thesis is ambiguous (reproductions/INTERPRETATIONS.md, the "Cilium: ..."
+// entries), all options here:
 //  * basal spring units: ForceAtLength (M = L (k theta + alpha theta|theta|));
 //    read as N m/rad the base would be clamped (k L / K_b ~ 2e6), which
 //    contradicts the +-14.2 deg basal rotation of 4.2;
@@ -84,7 +85,8 @@ struct Resolution {
   int cells_per_length = 20;  // N = L / dx; ds = dx
   double tau = 1.0;           // sets dt (eq. 11)
   lbm::Collision collision = lbm::Collision::mrt;
-  bool mrt_magic = true;      // exact half-way wall for any tau (ERRATA Poiseuille)
+  bool mrt_magic = true;      // exact half-way wall for any tau (INTERPRETATIONS.md:
+                              // LBM: MRT relaxation rates and the magic wall)
   // Lower bound of the delta width h, in cilium lengths L (0: none, h = max(radius, dx)).
   // A grid study sets it to hold h fixed in L, so that every grid discretises the same
   // diffuse cilium (validation/cilium_grid).

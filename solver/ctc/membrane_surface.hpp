@@ -1,7 +1,8 @@
 #pragma once
 // The cell membrane as the impermeable surface between plasma (outside) and cytoplasm
 // (inside) (thesis section 6.1: "both the blood plasma and cytoplasm are modeled as DPD fluid
-// of the same property", kept apart by the membrane; ERRATA/issue: no particle crosses it).
+// of the same property", kept apart by the membrane, which no particle may cross;
+// INTERPRETATIONS.md: CTC: membrane particles and the plasma/cytoplasm separation).
 //
 // Closest-point queries on the current triangulation: the triangles are bucketed by their
 // bounding boxes into cubic cells of side `reach` (sorted keys, as adhesion::LigandGrid), so

@@ -48,7 +48,8 @@ namespace biofsi::ctc {
 enum class VesselKind { curved, straight };
 
 struct FluidParameters {
-  double number_density = 3.0;  // n (ERRATA: pins eta = 1.43 with gamma = 4.5, s = 1/2)
+  double number_density = 3.0;  // n: pins eta = 1.43 with gamma = 4.5, s = 1/2 (INTERPRETATIONS.md:
+                                // DPD: number density and viscosity)
   double repulsion = 25.0;      // a_ij (eq. 78)
   double friction = 4.5;        // gamma (eq. 79)
   double kBT = 1.0;

@@ -1,5 +1,6 @@
 #pragma once
-// The DPD pair force F_ij = F^C + F^D + F^R along r_hat_ij (eq. 78-81 with ERRATA):
+// The DPD pair force F_ij = F^C + F^D + F^R along r_hat_ij (eq. 78-81; INTERPRETATIONS.md:
+// DPD: conservative force, DPD: random force and weights):
 //   F^C = a_ij q,  F^D = -gamma w_D (r_hat . v_ij),  F^R = sigma w_R xi_ij / sqrt(dt),
 // q = 1 - r/r_c, w_D = w_R^2 = q^s, sigma^2 = 2 gamma kBT. Written once for a scalar
 // (double) and for a block of pairs (Eigen arrays, the pair kernel). The weight is a

@@ -1,6 +1,6 @@
 #pragma once
-// The symmetric pair random number xi_ij = xi_ji of eq. 80 (ERRATA: one number per pair,
-// so that F^R_ij = -F^R_ji and momentum is conserved).
+// The symmetric pair random number xi_ij = xi_ji of eq. 80 (one number per pair, so that
+// F^R_ij = -F^R_ji and momentum is conserved; INTERPRETATIONS.md: DPD: random force and weights).
 //
 // Counter-based: xi is a pure function of (min(id_i,id_j), max(id_i,id_j), step, seed), so a
 // trajectory does not depend on the number of threads or the order in which pairs are visited.

@@ -1,6 +1,6 @@
 #pragma once
 // Kinetic-theory viscosity of a DPD fluid with w_D = (1 - r/r_c)^s (Fan et al., Phys.
-// Fluids 18, 063102, 2006; ERRATA "DPD viscosity"):
+// Fluids 18, 063102, 2006; INTERPRETATIONS.md: DPD: number density and viscosity):
 //   eta = 3 m kBT (s+1)(s+2)(s+3) / (16 pi gamma r_c^3)
 //       + 16 pi gamma n^2 r_c^5 / (5 (s+1)(s+2)(s+3)(s+4)(s+5)),
 // the kinetic and the dissipative contribution. It ignores the conservative force, which

@@ -62,7 +62,8 @@ public:
   lbm::CellMoments moments(int x, int y, int z) const;  // velocity with the half force (eq. 19)
   Vec3 unforced_velocity(int x, int y, int z) const;    // u* = sum c f / rho (eq. 64-65)
   double local_tau(int x, int y, int z) const;
-  // Deviatoric stress (eq. 46, with the forcing correction of ERRATA):
+  // Deviatoric stress (eq. 46 with the forcing correction; INTERPRETATIONS.md: LBM: strain
+  // rate and stress with a body force):
   // xx yy zz xy yz xz, in lattice units.
   std::array<double, 6> deviatoric_stress(int x, int y, int z) const;
 

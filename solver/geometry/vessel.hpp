@@ -1,8 +1,9 @@
 #pragma once
 // The microvessels of thesis chapter 6: a circular tube of diameter D around a periodic
-// centreline. Fig. 6.1 (the curved vessel) is missing from the thesis; ERRATA gives what is
-// known: D = 14, three bends of centreline radii R1 = 28, R2 = 42, R1 = 28, bilaterally
-// symmetric, periodic along y, body force along the centreline ("azimuthal" in the bends).
+// centreline. Fig. 6.1 (the curved vessel) is missing from the thesis (INTERPRETATIONS.md:
+// Vessel: centreline of Fig. 6.1); the text gives D = 14, three bends of centreline radii
+// R1 = 28, R2 = 42, R1 = 28, bilaterally symmetric, periodic along y, body force along the
+// centreline ("azimuthal" in the bends).
 //
 // Our choice of the curved centreline (all lengths in DPD units = micrometres, Table 6.1):
 //   * it lies in the y-z plane (x = 0); y is the periodic flow direction, z is "vertical"

@@ -3,7 +3,7 @@
 //
 //   F_n = 2 lambda_n rho_n (U_n - U*_n) / dt                       (eq. 66)
 //
-// lambda (eq. 67 with ERRATA): the row sum of the interpolation-spreading
+// lambda (eq. 67; INTERPRETATIONS.md: IB: Tao's lambda): the row sum of the interpolation-spreading
 // matrix A_nm = sum_x delta(x - X_n) delta(x - X_m) dV_m dx^3, which maps the
 // point forces F_m (times dt / 2 rho) to the velocity change they cause at X_n:
 //

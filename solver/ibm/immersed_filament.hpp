@@ -30,7 +30,7 @@ namespace biofsi::ibm {
 class ImmersedFilament {
 public:
   // `filament` in lattice units; h = delta width (eq. 74) in cells. Each point
-  // stands for dV = l_i dx^2 (ERRATA eq. 67).
+  // stands for dV = l_i dx^2 (eq. 67; INTERPRETATIONS.md: IB: Tao's lambda).
   ImmersedFilament(std::string name, structure::Filament filament, double h);
 
   // The initial Lagrangian points for Coupling::add_body.

@@ -14,7 +14,8 @@ struct LagrangianPoints {
   Eigen::Matrix3Xd velocity;   // desired velocity U(X) (eq. 64), set by the body's dynamics
   // Volume that each point stands for, dV (eq. 62 writes Delta s): a surface
   // point of area dA carries dA dx, a filament point of length ds carries
-  // ds dx^2 (ERRATA eq. 67). f = sum F dV delta, so F is a force per volume.
+  // ds dx^2 (eq. 67; INTERPRETATIONS.md: IB: Tao's lambda). f = sum F dV delta, so F is a
+  // force per volume.
   Eigen::VectorXd volume;
   // Written by the coupling each step:
   Eigen::Matrix3Xd force;      // F(X), force density the body exerts on the fluid (eq. 66)

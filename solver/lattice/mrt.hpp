@@ -1,6 +1,7 @@
 #pragma once
 // The D3Q19 MRT moment basis of d'Humieres et al. (2002), thesis eq. 20-23
-// (ERRATA: the printed moment list is garbled; the rows of M are, in order,
+// (the printed moment list is garbled, INTERPRETATIONS.md: LBM: MRT moment order and velocity
+// order; the rows of M are, in order,
 // rho, e, eps, jx, qx, jy, qy, jz, qz, 3pxx, 3pixx, pww, piww, pxy, pyz, pxz,
 // mx, my, mz). Each row is a polynomial in the velocity components, so M is
 // built from the formulas rather than typed in; a unit test compares it with
@@ -58,7 +59,8 @@ inline constexpr Matrix19 M_inverse = [] {
   return inv;
 }();
 
-// Relaxation rates of the thesis (after eq. 23, ERRATA): conserved moments 1
+// Relaxation rates of the thesis (after eq. 23; INTERPRETATIONS.md: LBM: MRT relaxation rates
+// and the magic wall): conserved moments 1
 // (needed with forcing), s1 = 1.19, s2 = s10 = s12 = 1.4, s4 = s6 = s8 = 1.2,
 // s16..s18 = 1.98; the shear rates s9, s11, s13, s14, s15 = 1/tau are set per cell.
 struct MrtRates {

@@ -98,7 +98,8 @@ struct BlockMoments {
   double rho[W], ux[W], uy[W], uz[W];
 };
 
-// The forcing-corrected non-equilibrium second moment (ERRATA eq. 112/113) of
+// The forcing-corrected non-equilibrium second moment (eq. 112/113; INTERPRETATIONS.md: LBM:
+// strain rate and stress with a body force) of
 // a cell or a pack of cells (T), f_i read through get(i):
 // Pi = sum_i c_i c_i (f_i - f_i^eq) + (u F + F u)/2 = -2 rho cs2 tau S,
 // returned as its traceless part, xx yy zz xy yz xz.
@@ -254,7 +255,8 @@ template <bool forced, int W>
 }
 
 // MRT with forcing (eq. 20-24): f <- f + M^-1 [ -S (m - m^eq) + (I - S/2) M Fbar ].
-// m^eq uses 1/rho (ERRATA), so MRT with every rate 1/tau is BGK exactly.
+// m^eq uses 1/rho (INTERPRETATIONS.md: LBM: MRT equilibria use the local density), so MRT
+// with every rate 1/tau is BGK exactly.
 template <bool forced, int W>
 [[gnu::always_inline]] inline void collide_mrt(Block<W>& b, const BlockMoments<W>& cm, const double tau[W],
                         const CollisionParams& p) {
@@ -285,7 +287,7 @@ template <bool forced, int W>
   const P jj = (jx * jx + jy * jy + jz * jz) * ir;
   const P pxx3 = (2.0 * jx * jx - jy * jy - jz * jz) * ir;
   const P pww = (jy * jy - jz * jz) * ir;
-  // -S (m - m^eq), row by row (m^eq with 1/rho, ERRATA eq. 22).
+  // -S (m - m^eq), row by row (m^eq with 1/rho, eq. 22).
   dm[0] = P{};
   dm[1] = -s_e * (dm[1] - (-11.0 * rho + 19.0 * jj));
   dm[2] = -s_eps * (dm[2] - (3.0 * rho - 5.5 * jj));
@@ -306,7 +308,8 @@ template <bool forced, int W>
   dm[17] = -sm * dm[17];
   dm[18] = -sm * dm[18];
   if constexpr (forced) {
-    // + (I - S/2) M Fbar, M Fbar in moment space (ERRATA eq. 20/24).
+    // + (I - S/2) M Fbar, M Fbar in moment space (eq. 20/24; INTERPRETATIONS.md: LBM: MRT
+    // forcing in moment space).
     const P Fx = force_pack<forced>(b, 0), Fy = force_pack<forced>(b, 1),
             Fz = force_pack<forced>(b, 2);
     const P uF = ux * Fx + uy * Fy + uz * Fz;

@@ -20,7 +20,8 @@ std::string to_string(Viscosity);
 
 // Power-law fluid nu = m gammadot^(n-1) (eq. 108), in lattice units.
 // tau is kept inside [tau_min, tau_max]: for n < 1 nu diverges where the shear
-// rate vanishes (the channel centre), for n > 1 it vanishes there (ERRATA).
+// rate vanishes (the channel centre), for n > 1 it vanishes there (INTERPRETATIONS.md:
+// Power-law: bounds of the local tau).
 struct PowerLaw {
   double m = 1.0 / 6.0;   // consistency index (lattice units, dx^2 dt^(n-2))
   double n = 1.0;         // power-law index

@@ -1,5 +1,6 @@
 #pragma once
-// The area constraints of eq. 87, both quadratic (ERRATA):
+// The area constraints of eq. 87, both quadratic (INTERPRETATIONS.md: Membrane: area
+// constraints (eq. 87)):
 //   global: K_tot (A - A0)^2 / (2 A0),      A the total surface area,
 //   local:  sum_j K_d (A_j - A_j0)^2 / (2 A_j0),  A_j the area of triangle j,
 // with A0 and A_j0 from the reference (spontaneous) state. Two classes so that each can be

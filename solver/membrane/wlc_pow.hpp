@@ -1,6 +1,7 @@
 #pragma once
 // In-plane elasticity: every edge is a worm-like-chain spring plus a repulsive power-law
-// spring (WLC-POW), eq. 85 with the ERRATA correction, following Fedosov, Caswell &
+// spring (WLC-POW), eq. 85 corrected (INTERPRETATIONS.md: Membrane: WLC energy (eq. 85)),
+// following Fedosov, Caswell &
 // Karniadakis, Biophys. J. 98:2215 (2010) ("F10" below):
 //   U_WLC(l) = (kBT l_max / 4p) (3x^2 - 2x^3)/(1 - x),   x = l / l_max,
 //   U_POW(l) = k_p / ((m - 1) l^(m - 1)),

@@ -3,7 +3,8 @@
 // that models the cilium basal body (thesis section 2.5, eq. 76 and 104).
 //
 // Eq. 76/104 as printed equates d2X/ds2 (a vector) with k dX/ds + alpha (dX/ds)^2
-// and is dimensionally broken (ERRATA, "Cilium"). What it means physically is a
+// and is dimensionally broken (INTERPRETATIONS.md: Cilium: basal spring as a moment
+// balance). What it means physically is a
 // MOMENT balance at the base:
 //
 //     K_b kappa(0) = M(theta),   M(theta) = k theta + alpha theta |theta|

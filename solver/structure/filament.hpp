@@ -64,7 +64,8 @@ struct FilamentParameters {
   double stretching = 1.0e3; // K_s [N], eq. 51; large -> nearly inextensible
   double bending = 0.0;      // K_b [N m^2]
   // rho_d = (rho_c - rho) A [kg/m], eq. 50; 0 = neutral. (Table 4.1 prints rho_c A =
-  // 8.72e-12 kg/m; for d = 0.2 um, (1110 - 1000) pi d^2/4 = 3.46e-12: ERRATA, the caller chooses.)
+  // 8.72e-12 kg/m; for d = 0.2 um, (1110 - 1000) pi d^2/4 = 3.46e-12: the caller chooses,
+  // INTERPRETATIONS.md: Cilium: linear density.)
   double excess_linear_density = 1.0;
   // Numerical drag per length [N s/m^2] (force density -c U). Not in the thesis: only a
   // device to relax to a static state. 0 for physical runs.

@@ -2,7 +2,7 @@
 // Small-angle swing of a hanging, perfectly flexible chain (K_b = 0) pivoted at its top
 // and released at rest as a straight rope rotated by theta from the downward vertical:
 // the analytic reference of thesis 3.2, eq. 96, with the time factor the printed
-// equation lost (ERRATA, "Eq. 96, pendulum"):
+// equation lost (INTERPRETATIONS.md: Pendulum: eq. 96 time factor):
 //
 //   x(s,t) = sum_i (4 theta L / z_i^2) (J2(z_i) / J1(z_i)^2) J0(z_i sqrt((L - s)/L))
 //                  cos((z_i / 2) sqrt(|g| / L) t),

@@ -20,7 +20,8 @@ TEST(AdhesionRates, ThesisFormDependsOnTheSquaredStretchBothWays) {
   // l = 0.075: (l - l0)^2 = 0.0025; sigma_on 0.0025 / 2 = 0.146025, sigma_off ... = 0.0146.
   EXPECT_NEAR(on_rate(p, 0.075), 1960.0 * std::exp(-0.146025), 1e-9);
   EXPECT_NEAR(off_rate(p, 0.075), 3.92 * std::exp(0.0146), 1e-12);
-  // Symmetric in l - l0 (ERRATA: both rates depend on (l_b - l_b0)^2 as printed).
+  // Symmetric in l - l0 (both rates depend on (l_b - l_b0)^2 as printed; INTERPRETATIONS.md:
+  // Adhesion: rate laws (eq. 91/92)).
   EXPECT_NEAR(on_rate(p, 0.0), on_rate(p, 0.05), 1e-9);
   EXPECT_NEAR(off_rate(p, 0.0), off_rate(p, 0.05), 1e-12);
 }

@@ -34,7 +34,8 @@ TEST(DpdPairForce, MatchesFormulasForEachWeight) {
     EXPECT_NEAR(pair_force_magnitude(q, rv, xi, c, WeightGeneral{0.5 * 1.3}),
                 reference_force(r, rv, xi, a, gamma, kBT, dt, 1.3, rc), 1e-12);
   }
-  // Conservative part alone at half the cut-off: a/2 (eq. 78 with the ERRATA r/r_c).
+  // Conservative part alone at half the cut-off: a/2 (eq. 78 with r/r_c; INTERPRETATIONS.md:
+  // DPD: conservative force).
   EXPECT_DOUBLE_EQ(pair_force_magnitude(0.5, 0.0, 0.0, c, WeightHalf{}), 12.5);
 }
 

@@ -78,7 +78,8 @@ TEST(DpdUnits, ReproducesTable61) {
 
 TEST(DpdUnits, PrintedViscosityScaleIsInconsistentWithTheTable) {
   // C_mu = 5.1e-5 Pa s as printed: the viscosity row would read 23.5 instead of 1.43 and
-  // the time step 4.1e-3 instead of 2.5e-4 (ERRATA candidate; see units.hpp).
+  // the time step 4.1e-3 instead of 2.5e-4 (INTERPRETATIONS.md: DPD: Table 6.1 viscosity scale;
+  // see units.hpp).
   const DpdUnits printed(1e-6, DpdUnits::printed_table_6_1_viscosity_scale, 4.28e-21);
   EXPECT_NEAR(printed.to_dpd(1.2e-3, dimension::viscosity), 23.53, 0.01);
   EXPECT_NEAR(printed.to_dpd(4.9e-5, dimension::time), 4.12e-3, 1e-5);

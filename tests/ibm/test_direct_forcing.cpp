@@ -1,4 +1,5 @@
-// Tao's lambda (eq. 67, ERRATA form) against closed forms, and the no-slip
+// Tao's lambda (eq. 67 as read in INTERPRETATIONS.md: IB: Tao's lambda) against closed forms,
+// and the no-slip
 // residual of one direct forcing (eq. 66) with and without it.
 #include <gtest/gtest.h>
 

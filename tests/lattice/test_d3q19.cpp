@@ -49,7 +49,8 @@ TEST(D3Q19, OppositeAndMirror) {
   }
 }
 
-// The matrix printed in the thesis after eq. 22 (rows in the ERRATA order).
+// The matrix printed in the thesis after eq. 22 (rows in d'Humieres' order; INTERPRETATIONS.md:
+// LBM: MRT moment order and velocity order).
 static const int thesis_M[19][19] = {
     {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1},
     {-30, -11, -11, -11, -11, -11, -11, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8},

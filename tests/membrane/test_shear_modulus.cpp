@@ -109,8 +109,9 @@ TEST(WlcPowNetwork, PersistenceLengthForATargetModulus) {
   EXPECT_NEAR(simple / mu0, 1.0, 1e-4);
 }
 
-// Eq. 85 as corrected in the ERRATA: d/dl of (kBT l_max/4p)(3x^2 - 2x^3)/(1-x) is the F10
-// force (kBT/p)[1/(4(1-x)^2) - 1/4 + x]; the printed 3x - 2x^3 would not be.
+// Eq. 85 corrected (INTERPRETATIONS.md: Membrane: WLC energy (eq. 85)): d/dl of
+// (kBT l_max/4p)(3x^2 - 2x^3)/(1-x) is the F10 force (kBT/p)[1/(4(1-x)^2) - 1/4 + x]; the
+// printed 3x - 2x^3 would not be.
 TEST(WlcPowSpring, EnergyDerivativeIsTheFedosovForce) {
   const double l_max = 2.0, p = 0.3, k_p = 0.7, m = 2.0, kBT = 1.5;
   for (double l : {0.2, 0.9, 1.5, 1.9}) {

@@ -1,5 +1,5 @@
 // The basal spring law M(theta) = lever (k theta + alpha theta |theta|) (eq. 76/104 read
-// as a moment balance, ERRATA "Cilium").
+// as a moment balance; INTERPRETATIONS.md: Cilium: basal spring as a moment balance).
 #include <gtest/gtest.h>
 
 #include "structure/basal_spring.hpp"

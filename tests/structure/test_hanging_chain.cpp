@@ -1,4 +1,5 @@
-// The analytic tip series of the swinging rope (eq. 96 with the ERRATA time factor).
+// The analytic tip series of the swinging rope (eq. 96 with its time factor restored;
+// INTERPRETATIONS.md: Pendulum: eq. 96 time factor).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,10 +8,11 @@
 
 using biofsi::structure::HangingChainSeries;
 
-// ERRATA check values for g = L = 1, theta = 0.1, "an independent finite-difference
-// check" printed to 5 decimals. They agree to 6e-6 except at t = 2, where the series
-// gives -0.1 (see the exact solution below): t = 2 sqrt(L/g) is exactly when the signal
-// from the pivot reaches the tip, a kink that a finite-difference solution smooths.
+// Check values of an independent finite-difference solution for g = L = 1, theta = 0.1,
+// given to 5 decimals (INTERPRETATIONS.md: Pendulum: eq. 96 time factor). They agree to 6e-6
+// except at t = 2, where the series gives -0.1 (see the exact solution below): t = 2 sqrt(L/g)
+// is exactly when the signal from the pivot reaches the tip, a kink that a finite-difference
+// solution smooths.
 TEST(HangingChainSeries, MatchesErrataCheckValues) {
   const HangingChainSeries series(1.0, 1.0, 0.1);
   EXPECT_NEAR(series.tip_displacement(0.5), 0.08750, 6e-6);
@@ -47,7 +49,7 @@ TEST(HangingChainSeries, InitialShapeIsStraightRope) {
 
 TEST(HangingChainSeries, FirstPeriodAndScaling) {
   const HangingChainSeries unit(1.0, 1.0, 0.1);
-  EXPECT_NEAR(unit.first_period(), 5.2255, 1e-4); // ERRATA: 5.2255 sqrt(L/g)
+  EXPECT_NEAR(unit.first_period(), 5.2255, 1e-4); // 5.2255 sqrt(L/g)
   // Dimensional scaling: x / (theta L) depends only on t sqrt(g/L).
   const HangingChainSeries scaled(4.0, 9.0, 0.05);
   const double t = 1.3, t_scaled = t / std::sqrt(9.0 / 4.0);

@@ -32,7 +32,7 @@ mpirun_cmd=${MPIRUN:-mpirun}
 # start on a machine whose slots are counted smaller.
 mpirun_flags=(--allow-run-as-root --oversubscribe)
 bytes_per_update=304  # D3Q19 double, in place: 19 x 8 B read + 19 x 8 B written
-design_bandwidth=24   # GB/s, DESIGN.md "Performance model": used only when stream is missing
+design_bandwidth=24   # GB/s, an assumed 2-core-machine bandwidth: used only when stream is missing
 failures=()
 
 mkdir -p "$out"
@@ -67,8 +67,8 @@ fi
 bandwidth=$(awk -F, '$1 == "update" && $2 == 2 { print $3 }' "$out/stream.csv")
 if [[ -z $bandwidth ]]; then
   bandwidth=$design_bandwidth
-  note "no 2-thread in-place bandwidth measured: the roofline uses DESIGN.md's ${bandwidth} GB/s"
-  bandwidth_source="DESIGN.md (not measured)"
+  note "no 2-thread in-place bandwidth measured: the roofline uses an assumed ${bandwidth} GB/s"
+  bandwidth_source="assumed, not measured"
 else
   bandwidth_source="measured 2-thread in-place update c[i] = 2 c[i] - 2, ${STREAM_STATISTIC:-median} of 10"
 fi

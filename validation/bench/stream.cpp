@@ -1,5 +1,5 @@
 // biofsi_bench_stream: STREAM-style memory bandwidth, the roofline of `make bench`
-// (issue 2, section 5; DESIGN.md "Performance model").
+// (the performance model that validation/bench/run.sh prints).
 //   copy : a[i] = b[i]            counted as 16 B per element (8 read + 8 written)
 //   triad: a[i] = b[i] + s c[i]   counted as 24 B per element (16 read + 8 written)
 //   update: c[i] = 2 c[i] - 2     counted as 16 B per element (8 read + 8 written back)

@@ -5,7 +5,8 @@
 // the channel of chapter 4 (box L_d = 2L, W_d = 0.8L, H_d = D/2 = 2L; periodic
 // x/y, bounce-back bottom, symmetry top) driven by the steady pressure
 // gradient A = 8 rho u0 nu / D^2, Re = u0 D / nu = 0.02 (u0 = the maximal
-// upstream velocity). Grid unit (ERRATA): dx = L / N, N cells per cilium
+// upstream velocity). Grid unit (INTERPRETATIONS.md: Cilium: grid unit of the grid study):
+// dx = L / N, N cells per cilium
 // length; the thesis's dx = 1/40, 1/60, 1/90 read in units of L are N = 40,
 // 60, 90. As in the thesis, dt/dx is kept fixed (tau - 1/2 grows like N) and
 // ds = dx. The thesis rule h = max(radius, dx) keeps the delta width at the radius

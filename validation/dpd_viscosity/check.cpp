@@ -7,7 +7,8 @@
 // third) gamma shows how eta follows the friction.
 //
 // Tolerances:
-// * eta vs Fan et al.: 25%. The formula (ERRATA, solver/dpd/viscosity.hpp) leaves out the
+// * eta vs Fan et al.: 25%. The formula (solver/dpd/viscosity.hpp; INTERPRETATIONS.md: DPD:
+//   number density and viscosity) leaves out the
 //   conservative force (its collisional stress) and assumes an ideal-gas pair structure;
 //   at a = 25 both are O(10-20%) corrections of opposite trend in gamma (measured in the
 //   full run: +19% at gamma = 2.25, +14% at 4.5, -1% at 9). The measured eta is the number

@@ -2,7 +2,8 @@
 //
 // 1. K_b = 0, theta = 0.01 (Fig. 3.2c): the tip x-displacement of the filament solver
 //    (section 2.2: eq. 52-54 tension, SSP-RK3 eq. 55-60, hinged top, free tip) against
-//    the Bessel series of eq. 96 with the ERRATA time factor, over 2.2 periods, for a
+//    the Bessel series of eq. 96 with its time factor restored (INTERPRETATIONS.md:
+//    Pendulum: eq. 96 time factor), over 2.2 periods, for a
 //    series of N_b. Error = max_t |x_num - x_an| / (theta L).
 //    Convergence threshold. The exact tip signal has kinks: released straight, the rope
 //    falls freely (x_tip = theta L (1 - g t^2 / 2L)) until the signal of the fixed pivot

@@ -9,7 +9,8 @@ constexpr double length = 1.0;
 constexpr double density = 1.0; // rho_d: no fluid, so the whole linear density
 constexpr double gravity = 10.0;
 
-// Fig. 3.2c: K_b = 0, theta = 0.01, compared with eq. 96 (ERRATA time factor).
+// Fig. 3.2c: K_b = 0, theta = 0.01, compared with eq. 96 (time factor restored,
+// INTERPRETATIONS.md: Pendulum: eq. 96 time factor).
 constexpr double small_angle = 0.01;
 constexpr double sample_interval = 0.005; // also the "fluid step" given to advance()
 constexpr double periods = 2.2;           // at least two periods, 5.2255 sqrt(L/g) each

@@ -1,5 +1,6 @@
-// Writes reference-data/pendulum_tip_series.csv: the analytic tip series (eq. 96 with the
-// ERRATA time factor) at the sample times of validate_pendulum.
+// Writes reference-data/pendulum_tip_series.csv: the analytic tip series (eq. 96 with its time
+// factor restored, INTERPRETATIONS.md: Pendulum: eq. 96 time factor) at the sample times of
+// validate_pendulum.
 //   pendulum_write_reference [PATH]   (default: <source>/reference-data/pendulum_tip_series.csv)
 #include <cstdio>
 #include <string>
@@ -20,8 +21,9 @@ int main(int argc, char** argv) {
   }
   std::fprintf(out,
                "# source: thesis eq. 96 (small-angle swing of a hanging flexible rope, hinged top, "
-               "free tip) with the time factor cos((z_i/2) sqrt(|g|/L) t) restored per "
-               "ERRATA, computed with GSL (gsl_sf_bessel_zero_J0, J1, Jn) by "
+               "free tip) with the time factor cos((z_i/2) sqrt(|g|/L) t) restored "
+               "(reproductions/INTERPRETATIONS.md: Pendulum: eq. 96 time factor), computed with GSL "
+               "(gsl_sf_bessel_zero_J0, J1, Jn) by "
                "validation/pendulum/write_reference.cpp; L = %g, |g| = %g, theta = %g, tip s = L, "
                "%zu terms (coefficients down to 1e-12 theta L)\n",
                pc::length, pc::gravity, pc::small_angle, series.terms());

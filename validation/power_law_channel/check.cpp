@@ -2,8 +2,10 @@
 // half-way bounce-back plates, BGK as in the thesis, Re_PL = u0^(2-n) D^n / m
 // = 0.3 (eq. 114), n = 0.5, 1, 1.5, against
 //   U(z) = (f/m)^(1/n) n/(n+1) [ (D/2)^((n+1)/n) - |D/2 - z'|^((n+1)/n) ]  (eq. 115)
-// with z' = z + 1/2 and the force f an acceleration (ERRATA). The shear rate
-// comes from the forcing-corrected non-equilibrium moments (ERRATA eq. 112).
+// with z' = z + 1/2 and the force f an acceleration (INTERPRETATIONS.md: Power-law:
+// channel profile (eq. 115)). The shear rate comes from the forcing-corrected
+// non-equilibrium moments (eq. 112; INTERPRETATIONS.md: LBM: strain rate and stress with
+// a body force).
 // Diffusive scaling u0 = U/D keeps the wall viscosity, hence tau, fixed under
 // refinement. tau is bounded to [0.51, 10]: for n < 1 the centre (zero shear)
 // hits tau_max, for n > 1 tau_min; both bounds are reported.

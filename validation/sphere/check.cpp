@@ -4,9 +4,10 @@
 // thesis density (4000 at R = 20: 1.26 dx^2 per point), dV = dA dx, moves as
 // U = U_m cos(wt) x through fluid at rest, coupled by direct forcing with Tao's lambda
 // (eq. 64-67) and the 4-point delta with h = dx (eq. 74-75) in the order of Fig. 2.7.
-// Re = 2 U_m R / nu = 40 (diameter), eps = sqrt(w R^2 / 2 nu) = 4 (ERRATA).
-// Drag: Suzuki & Inamuro's eq. 97 with the internal-mass term (ERRATA: 4 eps^2/9 = 7.1
-// in C_D units),
+// Re = 2 U_m R / nu = 40 (diameter), eps = sqrt(w R^2 / 2 nu) = 4 (INTERPRETATIONS.md: IB:
+// oscillating sphere numbers).
+// Drag: Suzuki & Inamuro's eq. 97 with the internal-mass term (4 eps^2/9 = 7.1 in C_D units;
+// INTERPRETATIONS.md: IB: Suzuki-Inamuro drag keeps the internal mass),
 //   C_D = [ sum_n F_n dV_n - d/dt sum_{|x - X_c| <= R} rho u ] / (6 pi rho nu U_m R):
 // the force the sphere exerts on the fluid (= minus the hydrodynamic force on the
 // sphere), the sign of reference-data/sphere_unsteady_stokes_cd.csv. The internal term
@@ -27,7 +28,7 @@
 // would add image spheres and, since the sphere puts a net force into the fluid, an
 // oscillating mean flow; walls give the confined added mass, O((R/bR)^3). The full run
 // measures the box effect at the finest R with b = 6. The thesis box (40R x 36R x 36R at
-// R = 20: 4e8 cells) does not fit here (ERRATA "Domain sizes").
+// R = 20: 4e8 cells) does not fit here (INTERPRETATIONS.md: IB: sphere domain size).
 //
 // Two series over R. (1) The thesis method: the points on the nominal radius R. The 4-point
 // delta with h = dx makes that sphere act larger than R: the steady-array calibration below

@@ -2,7 +2,8 @@
 // The grid-independence scene (thesis 3.4: one cilium in the chapter-4 box,
 // steady drive) at 10 cells per cilium length, swept over the stretching
 // coefficient K_s, the bending rigidity K_b (multiples of Table 4.1), the
-// linear density reading (ERRATA: excess / printed / total) and the fluid
+// linear density reading (excess / printed / total; INTERPRETATIONS.md: Cilium: linear
+// density) and the fluid
 // tau (which sets the fluid dt, eq. 11), at Re = 0.2 so the cilium bends far.
 // The filament sub-cycles itself (Filament::advance: IMEX drag, elastic
 // step limit), so every point should be stable; a point is unstable when the
