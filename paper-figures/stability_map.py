@@ -1,4 +1,4 @@
-"""Stability map of `make stress` (issue 2, section 5): where biofsi's lattice
+"""Stability map of `make stress`: where biofsi's lattice
 Boltzmann fluid stays stable over tau, Mach number and collision model, and how
 accurate it is there.
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The power-law channel of thesis 5.2 (Fig. 5.1) with the biofsi program (the
-# first demo; `make demo` now runs the cilium, reproductions/demo.sh). Three runs (n = 0.5, 1.0, 1.5) of
-# reproductions/demo/power_law_channel.ini at Re_PL = u0^(2-n) D^n / m = 0.3
+# power-law demo; `make demo` runs the cilium, reproductions/demo.sh). Three runs
+# (n = 0.5, 1.0, 1.5) of reproductions/demo/power_law_channel.ini at Re_PL = u0^(2-n) D^n / m = 0.3
 # (eq. 114), u0 = 1e-3, D = 32 cells, then the figure of the profiles against
 # eq. 115. About half a minute on a 2-core machine.
 #   usage: bash reproductions/demo_power_law.sh BUILD_DIR [RESULTS_DIR]

@@ -26,7 +26,8 @@ out=$(realpath "$out")
 # sweep.conf beside the case list overrides them (chapter 6: biofsi ctc, with seeds: every
 # case then runs once per seed as <name>_s<seed> with --set run.seed=<seed>).
 # run.max_periods = 30: the weakly deflected chapter 4 cases settle slowly (quick profile,
-# measured 2026-12-17 with max_periods 30: wo_1.5 periodic after 12 periods, re_0.10 and
+# measured by `make reproduce-chapter4 PROFILE=quick` with max_periods 30 (the cost table of
+# reproductions/chapter4/REPORT.md): wo_1.5 periodic after 12 periods, re_0.10 and
 # wo_1.0 after 17, re_0.05 after 18, wo_1.2 after 21, 28-284 s each on one thread; with 10 they stopped
 # still drifting); the others stop as soon as two cycles agree, so the cap costs only the
 # cases that need it.

@@ -14,9 +14,11 @@
 //    contradicts the +-14.2 deg basal rotation of 4.2;
 //  * basal spring quadratic term: stiffening (+|alpha|), chosen by comparison
 //    with the thesis: as printed (alpha < 0) the moment turns over at 2.6 deg
-//    and the baseline cilium collapses onto the wall within the first period
-//    (measured), while the thesis reports +-14.2 deg; with |alpha| the
-//    baseline at 10 cells per L gives about +-10 deg, with alpha = 0 +-28 deg;
+//    and the baseline cilium collapses onto the wall within the first period,
+//    while the thesis reports +-14.2 deg; with |alpha| the baseline at 10 cells
+//    per L gives about +-10 deg, with alpha = 0 +-28 deg (measured with
+//    `biofsi cilium reproductions/chapter4/scenes/baseline.ini --set
+//    resolution.cells_per_length=10 --set cilium.spring_quadratic=...`);
 //  * linear density: the excess (rho_c - rho) pi d^2/4 = 3.46e-12 kg/m,
 //    because eq. 50 has rho_d = (rho_c - rho) A on its left-hand side; the
 //    printed 8.72e-12 and the total rho_c A = 3.49e-11 are options;

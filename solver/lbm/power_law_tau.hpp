@@ -5,11 +5,11 @@
 // g(x) = x/2 + 3 m x^n - P, clamped to [tau_min, tau_max].
 //
 // solve_power_law_tau is the reference: safeguarded Newton in ln x, 3-5 iterations of
-// three transcendentals each (229 ns a call against 10.5 ns for the table, measured on
-// this machine 2026-12-14). Called for every cell and step it made power-law kernels
+// three transcendentals each. Called for every cell and step it makes power-law kernels
 // 10-16x slower than Newtonian ones (make bench), so the kernel uses PowerLawTau: a cubic
 // Hermite table of tau over ln P built once from the reference solve (values and exact
-// slopes), evaluated with one log per cell (power-law / Newtonian now 2.8-4x). The relative error of the viscosity (tau - 1/2)/3 it gives is
+// slopes), evaluated with one log per cell (power-law / Newtonian 2.8-4x, make bench).
+// The relative error of the viscosity (tau - 1/2)/3 it gives is
 // at most 5e-10 for n in [0.3, 2] and tau in [0.5001, 1e6] with the default 2048
 // intervals (tests/lbm/test_power_law_tau.cpp bounds it by 1e-8), far below the scheme's
 // truncation error.

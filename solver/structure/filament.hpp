@@ -46,8 +46,9 @@ enum class BaseCondition {
 
 // Which basal angle the spring condition K_b kappa(0) = M(theta) uses.
 enum class SpringAngle {
-  // theta = angle between the first segment X_1 - X_0 and the wall normal (as specified
-  // for the task). That angle sits at s = ds/2, so the condition is only first order:
+  // theta = angle between the first segment X_1 - X_0 and the wall normal (the plainest
+  // reading of the basal rotation). That angle sits at s = ds/2, so the condition is only
+  // first order:
   // measured tip-deflection error 5.8 % at N_b = 20 for k L^2 / K_b = 11, halving with
   // N_b. It also adds a spring stiffness (dM/dtheta)/ds^3 to the explicit step limit.
   FirstSegment,

@@ -1,4 +1,4 @@
-# `make bench` (issue 2, section 5): biofsi's lattice Boltzmann kernels against a
+# `make bench`: biofsi's lattice Boltzmann kernels against a
 # memory-bandwidth roofline and against Palabos 1.5. No CTest tests live here:
 # the programs measure; validation/bench/run.sh runs them all and reports.
 
@@ -12,7 +12,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(biofsi_bench_stream PRIVATE -fno-tree-loop-distribute-patterns)
 endif()
 
-# The biofsi kernel benchmark (written by the lead engineer in lbm.cpp).
+# The biofsi kernel benchmark (lbm.cpp).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lbm.cpp)
   add_executable(biofsi_bench_lbm lbm.cpp)
   target_link_libraries(biofsi_bench_lbm PRIVATE biofsi_flow)
@@ -24,6 +24,6 @@ if(BIOFSI_WITH_PALABOS_BENCH)
   add_subdirectory(palabos)
 endif()
 
-# The IB cost per fluid step of the chapter-4 baseline (issue 3).
+# The IB cost per fluid step of the chapter-4 baseline.
 add_executable(biofsi_bench_ibm ibm.cpp)
 target_link_libraries(biofsi_bench_ibm PRIVATE biofsi_cilium)

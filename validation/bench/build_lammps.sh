@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Builds a LAMMPS with pair_style dpd for `make bench LAMMPS=DIR/build/lmp` (issue 5, section 7):
+# Builds a LAMMPS with pair_style dpd for `make bench LAMMPS=DIR/build/lmp`:
 # Debian's `lammps` package lacks DPD-BASIC, its source package builds with it.
 # usage: validation/bench/build_lammps.sh [DIR]   (default /tmp/biofsi-lammps; needs root for apt)
 # Adds a deb-src entry in its own file (/etc/apt/sources.list.d/biofsi-src.sources), fetches the
 # source with apt-get source, configures DPD-BASIC + OPENMP + MPI at -O3 -march=native and builds lmp.
-# Rerunning skips the steps already done. Used here (2026-12-17) for LAMMPS 20220106; the build ran
-# niced beside other runs, so its duration was not measured. It prints the path to pass as LAMMPS=.
+# Rerunning skips the steps already done. On Debian 12 the source package is LAMMPS 20220106.
+# It prints the path to pass as LAMMPS=.
 set -euo pipefail
 dir=${1:-/tmp/biofsi-lammps}
 mkdir -p "$dir"

@@ -1,4 +1,4 @@
-// `make bench`, issue 3 section 4: the immersed-boundary cost per fluid step of
+// `make bench`: the immersed-boundary cost per fluid step of
 // the chapter-4 baseline (one cilium; interpolate U*, lambda, the filament's
 // IMEX sub-steps, spread) against the fluid step it rides on, at the quick
 // resolution (10 cells per L), 20 and the thesis's 60. Prints CSV rows

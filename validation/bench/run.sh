@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `make bench` (issue 2, section 5): biofsi's LBM kernels against the memory
+# `make bench`: biofsi's LBM kernels against the memory
 # roofline and against Palabos 1.5; optionally biofsi's DPD against LAMMPS.
 # Usage: validation/bench/run.sh BUILD_DIR OUT_DIR [LAMMPS]
 #   BUILD_DIR  the CMake build folder (configured with -DBIOFSI_WITH_PALABOS_BENCH=ON
@@ -223,7 +223,8 @@ else
   input=$out/lammps_dpd.in
   write_lammps_input "$input"
   # LAMMPS_REPEATS runs per rank count (default 3), their median, as biofsi's rows are the
-  # median of its repeats: single runs on 2 ranks gave 1.83 and 2.35e6 here (session 11).
+  # median of its repeats: two single runs on 2 ranks (`make bench LAMMPS=... LAMMPS_REPEATS=1`,
+  # twice, on the 2-core machine) gave 1.83e6 and 2.35e6 particle steps/s.
   for r in 1 2; do
     log=$out/lammps_dpd_np$r.log
     : > "$log"
@@ -249,7 +250,7 @@ if [[ $(wc -l < "$out/dpd.csv") -gt 1 ]]; then
   column -t -s, "$out/dpd.csv" 2>/dev/null || cat "$out/dpd.csv"
 fi
 # biofsi on T threads against LAMMPS on T MPI ranks, from the same run; the target
-# (issue 5: >= 3.0e6 particle steps/s) is for biofsi at T = 2.
+# (>= 3.0e6 particle steps/s) is for biofsi at T = 2.
 echo "threads,biofsi,lammps,ratio,target,meets_target" > "$out/dpd_ratios.csv"
 awk -F, -v OFS=, '
   NR > 1 { rate[$1 "," $3] = $4; threads[$3] = 1 }

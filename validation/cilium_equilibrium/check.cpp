@@ -5,10 +5,10 @@
 //          the wall normal (a rigid rotation about the base: lengths kept) and time-stepped
 //          for 20 viscous times comes back towards delta_eq, without overshooting it.
 //   full:  time-stepping from the vertical cilium over 1500 viscous times (1254 s on one
-//          core beside other runs, 2026-12-17): the tip approaches delta_eq from below (never above it), and the Aitken
-//          extrapolation of delta(700), delta(1100), delta(1500) lands within 1e-3 of
-//          delta_eq. The approach slows as the cilium flattens (the gap halves every ~80
-//          viscous times early on, every ~200 after 1000; measured 2026-12-17: gap 2.1e-3 L
+//          core in `make validate`): the tip approaches delta_eq from below (never above
+//          it), and the Aitken extrapolation of delta(700), delta(1100), delta(1500) lands
+//          within 1e-3 of delta_eq. The approach slows as the cilium flattens (the gap halves every ~80
+//          viscous times early on, every ~200 after 1000; measured by the full run: gap 2.1e-3 L
 //          at 1000, Aitken over 100-t_v spacings 0.900736 against delta_eq = 0.9007813),
 //          which is why the grid study uses the steady solve.
 #include <algorithm>

@@ -12,7 +12,7 @@
 // ds = dx. The thesis rule h = max(radius, dx) keeps the delta width at the radius
 // only from N = 60 on; below it h = dx, so every coarser grid has a different, thicker
 // diffuse cilium (drag ~ 1/ln(L/h)): a series of different problems, not a convergence
-// series (the full run's thesis-rule rows, 2026-12-17: delta/L = 0.1103 (N = 10, where
+// series (the thesis-rule rows of the full run, `make validate`: delta/L = 0.1103 (N = 10, where
 // h = dx = L/10 too), 0.1114, 0.1121, 0.1129 at N = 15, 20, 30: it grows as h shrinks). The checked series therefore holds
 // h fixed in L, h = L/10 (1, 1.5, 2, 3 cells at N = 10, 15, 20, 30;
 // Resolution::min_delta_width), the diffuse cilium the coarsest grid can carry, so that each

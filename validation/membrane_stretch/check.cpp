@@ -30,7 +30,7 @@
 // levels 3 and 4, with a 1000 times tighter equilibrium tolerance (level 2), and with the
 // alternatives tried by hand at level 3, none of which moved D_T at 30-68 pN by more than 3%:
 // one theta0 = 0.107 rad for all pairs as in F10's form, one p for all springs as in F10,
-// 10x K_d, 3x k_b, the 5% (earlier default) or 2% of the vertices with the largest |x| as the
+// 10x K_d, 3x k_b, the 5% or 2% of the vertices with the largest |x| as the
 // grip, a mesh relaxed on the Evans-Fung surface to near-equal edges (aspect ratio median
 // 1.43 -> 1.16: D_T 2% larger), and random kicks of 0.1 edge before each force (the same symmetric
 // equilibrium comes back, so no buckled state is missed). A diagnostic of why: the
@@ -206,8 +206,8 @@ void report_row(bv::Summary& summary, const std::string& tag, const StretchResul
                     std::abs(r.d.axial - e.axial) / e.axial, tolerance, r.seconds);
   // D_T is reported, not held to the tolerance: the model's transverse diameter is
   // 10-20 % above the Mills mean at 16-88 pN at mesh levels 3 and 4, with every
-  // variation tried moving it < 3 % (a known, open gap: see the header and the note on
-  // issue 5); D_A above stays a pass/fail check.
+  // variation tried moving it < 3 % (a known, open gap: see the header); D_A above stays a
+  // pass/fail check.
   summary.info_row(tag + "D_T (um) [open gap, not checked]; Mills 2004 mean " + std::to_string(e.transverse),
                    r.d.transverse);
   summary.info_row(tag + "D_T relative deviation from Mills 2004 [open gap]",

@@ -19,7 +19,7 @@
 // MRT with the thesis s_q = 1.2. So each collision is checked against its
 // exact discrete solution (round-off), the continuous-profile error is
 // reported beside it, and MRT with the "magic" Lambda = 3/16 (slip zero) is
-// held to the 1e-3 against the continuous profile.
+// held to 1e-3 against the continuous profile.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

@@ -48,11 +48,11 @@
 // drag's geometric tail < 1e-5) and, in the full run, the retracted points' own R_h - R
 // below a tenth of the excess they correct; in the full run, the first-order (p = 1)
 // Richardson extrapolation of the thesis method's two finest resolutions, and the calibrated
-// sphere at the finest R in a wider box (walls at 6R), within the targets, 5 % in
+// sphere at the finest R in a wider box (walls at 6R), within the targets of this case, 5 % in
 // amplitude and 5 deg in phase. The amplitude and phase at each R are measurements (no
 // tolerance). Full run only: the box effect (6R against 4R) and the finite-Re effect (Re = 4
 // against 40, same nu and w, the part Mei's 1994 drag would explain) on the calibrated sphere.
-// Measured (full run, 2026-12-17): thesis method +108/+60/+41/+32 % amplitude, +13.4/+8.5/
+// Measured (full run, `make validate`): thesis method +108/+60/+41/+32 % amplitude, +13.4/+8.5/
 // +5.5/+3.6 deg at R = 4/6/8/10; calibrated +14.6/+9.0/+6.7/+6.4 %, +5.2/+2.2/+0.5/-0.5 deg;
 // calibrated R = 10 with walls at 6R +4.7 %, -0.35 deg (box effect -1.6 %; finite Re at
 // R = 8: +1.2 %, -2.3 deg).
@@ -326,7 +326,7 @@ int main(int argc, char** argv) {
     summary.error_row("phase lead deg R->inf (first-order extrapolation)", phi, stokes_lead_deg,
                       std::abs(phi - stokes_lead_deg), 5.0);
     // The calibrated sphere at the finest R in a wider box (walls at 6R instead of 4R; 1.9e6
-    // cells at R = 10): the target, and the box part of what remains.
+    // cells at R = 10): the 5 % / 5 deg target, and the box part of what remains.
     const Result& cal = calibrated.back();
     extra.push_back(run_case(cal.c.radius, 6, 40, quick, cal.c.retraction));
     const Result& wide = extra.back();

@@ -1,4 +1,4 @@
-// `make stress`, issue 3 section 4: where the coupled cilium stays stable.
+// `make stress`: where the coupled cilium stays stable.
 // The grid-independence scene (thesis 3.4: one cilium in the chapter-4 box,
 // steady drive) at 10 cells per cilium length, swept over the stretching
 // coefficient K_s, the bending rigidity K_b (multiples of Table 4.1), the

@@ -1,4 +1,4 @@
-// `make stress` (issue 2, section 5): where does the lattice Boltzmann fluid
+// `make stress`: where does the lattice Boltzmann fluid
 // stay stable, and how accurate is it there? A sweep over the relaxation time
 // tau (0.501 .. 5), the Mach number Ma = u_max / c_s (0.01 .. 0.3) and the
 // collision model (BGK; MRT with the thesis rates, after eq. 23; MRT with the

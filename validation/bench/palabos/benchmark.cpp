@@ -1,4 +1,4 @@
-// biofsi_bench_palabos: the Palabos 1.5 reference for `make bench` (issue 2, section 5).
+// biofsi_bench_palabos: the Palabos 1.5 reference for `make bench`.
 // A periodic D3Q19 box of N^3 cells in double precision, run with BGKdynamics and
 // with MRTdynamics (d'Humieres' D3Q19 MRT, Palabos's MRTD3Q19Descriptor), timed for
 // a fixed number of steps after a warm-up. Prints, from rank 0, one CSV row per
