@@ -46,8 +46,9 @@ enum class BaseCondition {
 
 // Which basal angle the spring condition K_b kappa(0) = M(theta) uses.
 enum class SpringAngle {
-  // theta = angle between the first segment X_1 - X_0 and the wall normal (as specified
-  // for the task). That angle sits at s = ds/2, so the condition is only first order:
+  // theta = angle between the first segment X_1 - X_0 and the wall normal (the plainest
+  // reading of the basal rotation). That angle sits at s = ds/2, so the condition is only
+  // first order:
   // measured tip-deflection error 5.8 % at N_b = 20 for k L^2 / K_b = 11, halving with
   // N_b. It also adds a spring stiffness (dM/dtheta)/ds^3 to the explicit step limit.
   FirstSegment,
@@ -64,7 +65,8 @@ struct FilamentParameters {
   double stretching = 1.0e3; // K_s [N], eq. 51; large -> nearly inextensible
   double bending = 0.0;      // K_b [N m^2]
   // rho_d = (rho_c - rho) A [kg/m], eq. 50; 0 = neutral. (Table 4.1 prints rho_c A =
-  // 8.72e-12 kg/m; for d = 0.2 um, (1110 - 1000) pi d^2/4 = 3.46e-12: ERRATA, the caller chooses.)
+  // 8.72e-12 kg/m; for d = 0.2 um, (1110 - 1000) pi d^2/4 = 3.46e-12: the caller chooses,
+  // INTERPRETATIONS.md: Cilium: linear density.)
   double excess_linear_density = 1.0;
   // Numerical drag per length [N s/m^2] (force density -c U). Not in the thesis: only a
   // device to relax to a static state. 0 for physical runs.

@@ -5,13 +5,14 @@
 // the channel of chapter 4 (box L_d = 2L, W_d = 0.8L, H_d = D/2 = 2L; periodic
 // x/y, bounce-back bottom, symmetry top) driven by the steady pressure
 // gradient A = 8 rho u0 nu / D^2, Re = u0 D / nu = 0.02 (u0 = the maximal
-// upstream velocity). Grid unit (ERRATA): dx = L / N, N cells per cilium
+// upstream velocity). Grid unit (INTERPRETATIONS.md: Cilium: grid unit of the grid study):
+// dx = L / N, N cells per cilium
 // length; the thesis's dx = 1/40, 1/60, 1/90 read in units of L are N = 40,
 // 60, 90. As in the thesis, dt/dx is kept fixed (tau - 1/2 grows like N) and
 // ds = dx. The thesis rule h = max(radius, dx) keeps the delta width at the radius
 // only from N = 60 on; below it h = dx, so every coarser grid has a different, thicker
 // diffuse cilium (drag ~ 1/ln(L/h)): a series of different problems, not a convergence
-// series (the full run's thesis-rule rows, 2026-12-17: delta/L = 0.1103 (N = 10, where
+// series (the thesis-rule rows of the full run, `make validate`: delta/L = 0.1103 (N = 10, where
 // h = dx = L/10 too), 0.1114, 0.1121, 0.1129 at N = 15, 20, 30: it grows as h shrinks). The checked series therefore holds
 // h fixed in L, h = L/10 (1, 1.5, 2, 3 cells at N = 10, 15, 20, 30;
 // Resolution::min_delta_width), the diffuse cilium the coarsest grid can carry, so that each

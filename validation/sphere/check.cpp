@@ -4,9 +4,10 @@
 // thesis density (4000 at R = 20: 1.26 dx^2 per point), dV = dA dx, moves as
 // U = U_m cos(wt) x through fluid at rest, coupled by direct forcing with Tao's lambda
 // (eq. 64-67) and the 4-point delta with h = dx (eq. 74-75) in the order of Fig. 2.7.
-// Re = 2 U_m R / nu = 40 (diameter), eps = sqrt(w R^2 / 2 nu) = 4 (ERRATA).
-// Drag: Suzuki & Inamuro's eq. 97 with the internal-mass term (ERRATA: 4 eps^2/9 = 7.1
-// in C_D units),
+// Re = 2 U_m R / nu = 40 (diameter), eps = sqrt(w R^2 / 2 nu) = 4 (INTERPRETATIONS.md: IB:
+// oscillating sphere numbers).
+// Drag: Suzuki & Inamuro's eq. 97 with the internal-mass term (4 eps^2/9 = 7.1 in C_D units;
+// INTERPRETATIONS.md: IB: Suzuki-Inamuro drag keeps the internal mass),
 //   C_D = [ sum_n F_n dV_n - d/dt sum_{|x - X_c| <= R} rho u ] / (6 pi rho nu U_m R):
 // the force the sphere exerts on the fluid (= minus the hydrodynamic force on the
 // sphere), the sign of reference-data/sphere_unsteady_stokes_cd.csv. The internal term
@@ -27,7 +28,7 @@
 // would add image spheres and, since the sphere puts a net force into the fluid, an
 // oscillating mean flow; walls give the confined added mass, O((R/bR)^3). The full run
 // measures the box effect at the finest R with b = 6. The thesis box (40R x 36R x 36R at
-// R = 20: 4e8 cells) does not fit here (ERRATA "Domain sizes").
+// R = 20: 4e8 cells) does not fit here (INTERPRETATIONS.md: IB: sphere domain size).
 //
 // Two series over R. (1) The thesis method: the points on the nominal radius R. The 4-point
 // delta with h = dx makes that sphere act larger than R: the steady-array calibration below
@@ -47,11 +48,11 @@
 // drag's geometric tail < 1e-5) and, in the full run, the retracted points' own R_h - R
 // below a tenth of the excess they correct; in the full run, the first-order (p = 1)
 // Richardson extrapolation of the thesis method's two finest resolutions, and the calibrated
-// sphere at the finest R in a wider box (walls at 6R), within the targets, 5 % in
+// sphere at the finest R in a wider box (walls at 6R), within the targets of this case, 5 % in
 // amplitude and 5 deg in phase. The amplitude and phase at each R are measurements (no
 // tolerance). Full run only: the box effect (6R against 4R) and the finite-Re effect (Re = 4
 // against 40, same nu and w, the part Mei's 1994 drag would explain) on the calibrated sphere.
-// Measured (full run, 2026-12-17): thesis method +108/+60/+41/+32 % amplitude, +13.4/+8.5/
+// Measured (full run, `make validate`): thesis method +108/+60/+41/+32 % amplitude, +13.4/+8.5/
 // +5.5/+3.6 deg at R = 4/6/8/10; calibrated +14.6/+9.0/+6.7/+6.4 %, +5.2/+2.2/+0.5/-0.5 deg;
 // calibrated R = 10 with walls at 6R +4.7 %, -0.35 deg (box effect -1.6 %; finite Re at
 // R = 8: +1.2 %, -2.3 deg).
@@ -325,7 +326,7 @@ int main(int argc, char** argv) {
     summary.error_row("phase lead deg R->inf (first-order extrapolation)", phi, stokes_lead_deg,
                       std::abs(phi - stokes_lead_deg), 5.0);
     // The calibrated sphere at the finest R in a wider box (walls at 6R instead of 4R; 1.9e6
-    // cells at R = 10): the target, and the box part of what remains.
+    // cells at R = 10): the 5 % / 5 deg target, and the box part of what remains.
     const Result& cal = calibrated.back();
     extra.push_back(run_case(cal.c.radius, 6, 40, quick, cal.c.retraction));
     const Result& wide = extra.back();
