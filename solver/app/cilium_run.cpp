@@ -24,6 +24,29 @@ void check_resume_overrides(const CommandLine& cl) {
   if (!std::filesystem::exists(*cl.resume / "checkpoint" / "study.txt"))
     throw UsageError("--resume " + cl.resume->string() + ": no checkpoint there (checkpoint/study.txt)");
 }
+
+// A warm start may change what only sets the discretisation (resolution, tau, collision
+// model) and the run control; any other key would start another case from this one's state.
+bool may_differ_on_warm_start(const std::string& key) {
+  return key == "name" || key == "fluid.tau" || key == "fluid.collision" || key == "fluid.mrt_magic" ||
+         key.rfind("resolution.", 0) == 0 || key.rfind("run.", 0) == 0;
+}
+
+cilium::StudyControl::WarmStart warm_start_source(const std::filesystem::path& dir, const io::Scene& scene) {
+  const std::string where = "--from " + dir.string() + ": ";
+  if (!std::filesystem::exists(dir / "scene.ini"))
+    throw UsageError(where + "no run there (scene.ini missing)");
+  if (!std::filesystem::exists(dir / "checkpoint" / "study.txt"))
+    throw UsageError(where + "no checkpoint there (checkpoint/study.txt): the run has not finished a cycle");
+  const io::Scene source = io::Scene::load(cilium_scene_schema(), dir / "scene.ini", {});
+  for (const auto& spec : cilium_scene_schema().keys())
+    if (!may_differ_on_warm_start(spec.key) && source.value_text(spec.key) != scene.value_text(spec.key))
+      throw UsageError(where + spec.key + " = " + source.value_text(spec.key) + " there, " +
+                       scene.value_text(spec.key) +
+                       " here: a warm start continues the same case (only resolution.*, fluid.tau, "
+                       "fluid.collision, fluid.mrt_magic and run.* may differ)");
+  return {build_cilium_case(source).resolution, dir / "checkpoint"};
+}
 }  // namespace
 
 int cilium_command(const CommandLine& cl) {
@@ -31,6 +54,7 @@ int cilium_command(const CommandLine& cl) {
   const io::Scene scene = io::Scene::load(cilium_scene_schema(), cl.scene, cl.overrides);
   CiliumCase c = build_cilium_case(scene);
   c.control.resume = cl.resume.has_value();
+  if (cl.from) c.control.warm_start = warm_start_source(*cl.from, scene);
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
   std::printf("biofsi cilium: %d x %d x %d cells, tau %.3g, dx %.3g m, dt %.3g s, %.0f steps per period,"
               " h = %.2f cells; cost up to %.3g cell updates (%d periods; the reference is one %d-cell column)\n",

@@ -36,7 +36,9 @@ po::options_description options_for(const Subcommand& sub) {
     o.add_options()("scene", po::value<std::string>(), "scene file (INI)")(
         "set", po::value<std::vector<std::string>>()->composing(), "override one scene key: --set key=value");
   if (sub.command == Command::cilium)
-    o.add_options()("resume", po::value<std::string>(), "continue the run in this folder from its last checkpoint");
+    o.add_options()("resume", po::value<std::string>(), "continue the run in this folder from its last checkpoint")(
+        "from", po::value<std::string>(),
+        "warm start: begin from this run's last whole cycle (same case, another resolution or tau)");
   if (sub.takes_run_options)
     o.add_options()("results", po::value<std::string>()->default_value("results"), "results root folder")(
         "run-id", po::value<std::string>(), "run folder name (default: the start time)");
@@ -58,8 +60,8 @@ CommandLine read_options(const Subcommand& sub, const std::vector<std::string>& 
   cl.command = sub.command;
   if (!sub.takes_scene) return cl;
   if (vm.count("resume")) {
-    if (vm.count("scene") || vm.count("run-id"))
-      throw UsageError(std::string(sub.name) + ": --resume RUN_DIR takes its scene and id from RUN_DIR");
+    if (vm.count("scene") || vm.count("run-id") || vm.count("from"))
+      throw UsageError(std::string(sub.name) + ": --resume RUN_DIR takes its scene, id and start from RUN_DIR");
     cl.resume = vm["resume"].as<std::string>();
     cl.scene = *cl.resume / "scene.ini";
     if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
@@ -68,6 +70,7 @@ CommandLine read_options(const Subcommand& sub, const std::vector<std::string>& 
   if (!vm.count("scene")) throw UsageError(std::string(sub.name) + ": missing the scene file (biofsi " + sub.name + " SCENE.ini)");
   cl.scene = vm["scene"].as<std::string>();
   if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
+  if (vm.count("from")) cl.from = vm["from"].as<std::string>();
   if (sub.takes_run_options) {
     cl.results = vm["results"].as<std::string>();
     if (vm.count("run-id")) cl.run_id = vm["run-id"].as<std::string>();
@@ -96,6 +99,8 @@ std::string usage_text() {
        "      one cilium case (chapters 4-5) run to its periodic state, with the no-cilium reference\n"
        "  biofsi cilium --resume RUN_DIR [--set run.key=value ...]\n"
        "      continue an interrupted cilium run from its last whole-cycle checkpoint (bit for bit)\n"
+       "  biofsi cilium SCENE.ini --from RUN_DIR [--set key=value ...] [--results DIR] [--run-id ID]\n"
+       "      warm start: the same case at another resolution or tau, from RUN_DIR's last whole cycle\n"
        "  biofsi cilium-keys\n"
        "      print every key of a cilium scene\n"
        "  biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"

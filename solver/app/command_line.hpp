@@ -5,6 +5,7 @@
 //   biofsi keys
 //   biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi cilium --resume RUN_DIR [--set run.key=value ...]
+//   biofsi cilium SCENE.ini --from RUN_DIR [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi cilium-keys
 //   biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi ctc-describe SCENE.ini [--set key=value ...]
@@ -27,6 +28,7 @@ struct CommandLine {
   std::filesystem::path results = "results";
   std::optional<std::string> run_id;
   std::optional<std::filesystem::path> resume;  // biofsi cilium --resume RUN_DIR
+  std::optional<std::filesystem::path> from;    // biofsi cilium --from RUN_DIR (a warm start)
 };
 
 // A malformed command line: the message says what is wrong.

@@ -127,12 +127,16 @@ void CiliumChannel::load(const std::filesystem::path& stem) {
   double t = 0;
   in.read(reinterpret_cast<char*>(&t), sizeof t);
   if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
-  f.set_state(x, u);
+  set_cilium(x, u);
   f.set_reference_positions(ref);
   f.set_time(t);
+}
+
+void CiliumChannel::set_cilium(const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xd& velocities) {
+  body_.value().filament().set_state(positions, velocities);
   auto& pts = coupling_->body(0);
-  pts.position = x;
-  pts.velocity = u;
+  pts.position = positions;
+  pts.velocity = velocities;
 }
 
 }  // namespace biofsi::cilium

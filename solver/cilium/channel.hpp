@@ -46,6 +46,9 @@ public:
   // U = 0, its state unchanged); cilium_load: the hydrodynamic force per unit length on
   // it in the last step (lattice units).
   void place_cilium(const Eigen::Matrix3Xd& positions);
+  // Sets the cilium's positions and velocities (a checkpoint, a warm start); the
+  // tip-deflection reference and the filament's clock are left as they are.
+  void set_cilium(const Eigen::Matrix3Xd& positions, const Eigen::Matrix3Xd& velocities);
   void step_held();
   Eigen::Matrix3Xd cilium_load() const;
 

@@ -81,6 +81,7 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
   bool power_law() const { return power_law_index != 1.0; }
   double consistency() const;                  // m of eq. 108 [m^2 s^(n-2)] (= nu at n = 1)
   void validate() const;                       // std::invalid_argument naming the parameter
+  bool operator==(const PhysicalParameters&) const = default;  // the same case
 };
 
 struct Resolution {

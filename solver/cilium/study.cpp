@@ -13,6 +13,7 @@
 #include "cilium/channel.hpp"
 #include "cilium/field_snapshots.hpp"
 #include "cilium/measures.hpp"
+#include "cilium/warm_start.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/progress.hpp"
@@ -98,6 +99,32 @@ void check_stable(const flow::Fluid& fluid, long step, const char* which) {
   if (inst.found) throw std::runtime_error(std::string(which) + ": " + inst.describe(step));
 }
 
+// The warm start of both channels from `from` (StudyControl::warm_start). A source run
+// made before the reference became a column holds a full-box reference: either is read.
+void start_warm(const PhysicalParameters& physical, const StudyControl::WarmStart& from, CiliumChannel& channel,
+                CiliumChannel* reference) {
+  {
+    CiliumChannel source(physical, from.resolution);
+    source.load(from.checkpoint / "cilium");
+    warm_start(source, channel);
+  }
+  if (!reference || !std::filesystem::exists(from.checkpoint / "reference.fluid")) return;
+  PhysicalParameters without = physical;
+  without.with_cilium = false;
+  for (const Footprint footprint : {Footprint::column, Footprint::full_box}) {
+    CiliumChannel source(without, from.resolution, footprint);
+    try {
+      source.load(from.checkpoint / "reference");
+    } catch (const std::runtime_error&) {
+      continue;  // the other footprint
+    }
+    warm_start(source, *reference);
+    return;
+  }
+  throw std::runtime_error("warm start: " + (from.checkpoint / "reference.fluid").string() +
+                           " is neither a reference column nor a full box of that run");
+}
+
 void write_profiles(const std::filesystem::path& file, const Cycle& c, double L) {
   io::CsvWriter w(file, {"t_over_T", "s_over_L", "x_over_L", "y_over_L", "z_over_L"});
   for (std::size_t k = 0; k < c.profiles.size(); ++k) {
@@ -160,6 +187,8 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
     channel.load(out / "checkpoint" / "cilium");
     if (reference) reference->load(out / "checkpoint" / "reference");
     truncate_series(out / "series.csv", resumed.periods);
+  } else if (control.warm_start) {
+    start_warm(physical, *control.warm_start, channel, reference.get());
   }
   io::CsvWriter series(out / "series.csv",
                        {"cycle", "t_over_T", "drive_over_A", "tip_deflection_over_L", "tip_angular_speed_rad_per_T",
@@ -278,6 +307,7 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   if (reference) v["reference_cells"] = double(reference->setup().extent.cells());
   v["tau"] = resolution.tau;
   v["cells_per_length"] = resolution.cells_per_length;
+  v["warm_start_from_cells_per_length"] = control.warm_start ? control.warm_start->resolution.cells_per_length : 0;
   v["filament_substeps_last"] = double(channel.last_substeps());
   const auto& timing = channel.coupling().timing();
   v["ib_over_fluid_time"] = timing.ib_seconds / timing.fluid_seconds;

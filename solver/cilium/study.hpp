@@ -15,6 +15,7 @@
 //   checkpoint/   the state after the last whole cycle (see StudyControl::resume)
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "cilium/parameters.hpp"
@@ -35,6 +36,15 @@ struct StudyControl {
   // goes on bit for bit as if never interrupted (with a larger max_periods it
   // extends a finished run).
   bool resume = false;
+  // A warm start (cilium/warm_start.hpp) from another run of the same case: its
+  // resolution and its checkpoint folder (the state after its last whole cycle). The
+  // run then starts at step 0, drive phase 0, from that state resampled onto this
+  // resolution instead of from rest. Ignored on a resume (the checkpoint has the state).
+  struct WarmStart {
+    Resolution resolution;
+    std::filesystem::path checkpoint;
+  };
+  std::optional<WarmStart> warm_start;
   void validate() const;
 };
 

@@ -24,6 +24,6 @@ if(BIOFSI_WITH_PALABOS_BENCH)
   add_subdirectory(palabos)
 endif()
 
-# The IB cost per fluid step of the chapter-4 baseline.
-add_executable(biofsi_bench_ibm ibm.cpp)
-target_link_libraries(biofsi_bench_ibm PRIVATE biofsi_cilium)
+# The whole coupled cilium step against its kernel-only rate (cilium_step.cpp).
+add_executable(biofsi_bench_cilium_step cilium_step.cpp)
+target_link_libraries(biofsi_bench_cilium_step PRIVATE biofsi_cilium)

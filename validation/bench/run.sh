@@ -159,18 +159,19 @@ else
   note "no ratio: needs both biofsi and Palabos rows at 2 threads/ranks"
 fi
 
-# --- 3b. immersed boundary: cost per fluid step of the chapter-4 cilium ------------------
-ibm=$bench/biofsi_bench_ibm
-if [[ -x $ibm ]]; then
-  if OMP_NUM_THREADS=2 "$ibm" > "$out/ibm.csv" 2> "$out/ibm.log"; then
+# --- 3b. the coupled cilium step: fluid + IB + filament + reference column ---------------
+# Targets: ib_fraction < 0.10 at N = 20, 40, 60; coupled_over_kernel >= 0.8 at N >= 40.
+step_bench=$bench/biofsi_bench_cilium_step
+if [[ -x $step_bench ]]; then
+  if OMP_NUM_THREADS=2 "$step_bench" > "$out/cilium_step.csv" 2> "$out/cilium_step.log"; then
     echo
-    echo "== IB cost per fluid step, chapter-4 baseline (target: fraction < 0.10)"
-    column -t -s, "$out/ibm.csv" 2>/dev/null || cat "$out/ibm.csv"
+    echo "== coupled cilium step, chapter-4 baseline, 2 threads (targets: ib_fraction < 0.10; coupled_over_kernel >= 0.8 at N >= 40)"
+    column -t -s, "$out/cilium_step.csv" 2>/dev/null || cat "$out/cilium_step.csv"
   else
-    fail "biofsi_bench_ibm" ibm.log
+    fail "biofsi_bench_cilium_step" cilium_step.log
   fi
 else
-  note "biofsi_bench_ibm not built ($ibm): no IB cost rows"
+  note "biofsi_bench_cilium_step not built ($step_bench): no coupled-step rows"
 fi
 
 # --- 4. DPD: biofsi and, optionally, LAMMPS ------------------------------------------
