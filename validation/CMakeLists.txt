@@ -6,6 +6,10 @@ target_include_directories(biofsi_validation_harness PUBLIC ${CMAKE_CURRENT_SOUR
 
 add_executable(summarize_validation harness/summarize.cpp)
 target_link_libraries(summarize_validation PRIVATE biofsi_validation_harness biofsi_deps)
+# The pass / fail / info counting of the summary, on hand-written tables (no case runs).
+add_test(NAME unit.summarize_validation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/harness/test_summarize.sh $<TARGET_FILE:summarize_validation>)
+set_tests_properties(unit.summarize_validation PROPERTIES LABELS unit TIMEOUT 30)
 
 set(BIOFSI_VALIDATION_CASES "" CACHE INTERNAL "")
 function(biofsi_validation_case name)

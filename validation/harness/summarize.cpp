@@ -1,5 +1,7 @@
-// Collects results/validation/<case>.csv into summary.csv, prints the table,
-// and exits non-zero when any row failed or a case wrote no file.
+// Collects results/validation/<case>.csv into summary.csv, prints the table and
+// the pass / fail / info counts, and exits non-zero when any row failed, a row's
+// status is not PASS / FAIL / INFO, or a case wrote no file. INFO rows count
+// neither way: they are measured numbers with no pass/fail meaning.
 // fast-cpp-csv-parser trips GCC 12's -Wstringop-truncation in its own code.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
@@ -12,6 +14,8 @@
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include "summary.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -26,7 +30,7 @@ int main(int argc, char** argv) {
         cases.push_back(e.path().stem().string());
   std::ofstream out(dir / "summary.csv");
   out << "case,quantity,value,reference,error,tolerance,order,wall_seconds,status\n";
-  int failed = 0, rows = 0;
+  int passed = 0, failed = 0, info = 0, rows = 0;
   std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", "case", "quantity", "value",
               "reference", "error", "tolerance", "order", "wall[s]", "status");
   for (const auto& c : cases) {
@@ -47,9 +51,22 @@ int main(int argc, char** argv) {
       std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", k.c_str(), q.c_str(),
                   v.c_str(), r.c_str(), e.c_str(), t.c_str(), o.c_str(), w.c_str(), s.c_str());
       ++rows;
-      if (s != "PASS") ++failed;
+      const auto status = biofsi::validation::parse_status(s);
+      if (!status) {
+        std::printf("%-22s %-44s %s\n", k.c_str(), "(status above is not PASS, FAIL or INFO)",
+                    "FAIL");
+        ++failed;
+      } else if (*status == biofsi::validation::Status::pass) {
+        ++passed;
+      } else if (*status == biofsi::validation::Status::info) {
+        ++info;
+      } else {
+        ++failed;
+      }
     }
   }
-  std::printf("\n%d rows, %d failed -> %s\n", rows, failed, (dir / "summary.csv").c_str());
+  // A missing case file is a failure without a row, so pass + fail + info can exceed rows.
+  std::printf("\n%d rows: %d pass, %d fail, %d info -> %s\n", rows, passed, failed, info,
+              (dir / "summary.csv").c_str());
   return failed ? 1 : 0;
 }

@@ -7,6 +7,9 @@
 // Usage of a case executable:  validate_<case> [--quick] [--out DIR]
 //   --quick  the reduced version run by `make test` (CTest label "quick")
 //   --out    folder for <case>.csv (default results/validation)
+// status is PASS, FAIL or INFO. An INFO row is a measured number with no
+// pass/fail meaning (a run time, a parameter, an open gap): it never counts as
+// a pass, so a table of INFO rows cannot read as a validated case.
 // The executable exits non-zero when any row fails.
 #include <chrono>
 #include <cmath>
@@ -16,6 +19,13 @@
 
 namespace biofsi::validation {
 
+enum class Status { pass, fail, info };
+
+// The word written to the status column; summarize_validation reads it back.
+const char* status_name(Status s);
+// Inverse of status_name; nullopt for any other word (a malformed table).
+std::optional<Status> parse_status(const std::string& word);
+
 struct Row {
   std::string quantity;
   double value = NAN;
@@ -24,8 +34,7 @@ struct Row {
   double tolerance = NAN;  // pass when error <= tolerance (or order >= tolerance, see below)
   double order = NAN;      // observed convergence order where the row is a convergence row
   double wall_seconds = NAN;
-  bool passed = false;
-  std::string status() const { return passed ? "PASS" : "FAIL"; }
+  Status status = Status::fail;
 };
 
 struct Options {
@@ -48,10 +57,11 @@ public:
   // A convergence row: passes when the observed order >= the threshold.
   void order_row(const std::string& quantity, double order, double threshold,
                  double wall_seconds = NAN);
-  // An informative row (a measured number with no pass/fail meaning), always PASS.
+  // An informative row (a measured number with no pass/fail meaning): INFO.
   void info_row(const std::string& quantity, double value, double wall_seconds = NAN);
 
-  // Writes <out>/<case>.csv, prints the rows as a table; returns the exit code.
+  // Writes <out>/<case>.csv, prints the rows as a table and the pass / fail /
+  // info counts; returns the exit code (1 when any row failed, else 0).
   int finish() const;
 
 private:
