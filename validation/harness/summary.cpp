@@ -62,6 +62,11 @@ void Summary::info_row(const std::string& quantity, double value, double wall_se
   rows_.push_back(Row{quantity, value, NAN, NAN, NAN, NAN, wall_seconds, Status::info});
 }
 
+void Summary::info_error_row(const std::string& quantity, double value, double reference,
+                             double error, double wall_seconds) {
+  rows_.push_back(Row{quantity, value, reference, error, NAN, NAN, wall_seconds, Status::info});
+}
+
 static std::string num(double v) {
   if (!std::isfinite(v)) return "";
   char buf[32];

@@ -59,6 +59,11 @@ public:
                  double wall_seconds = NAN);
   // An informative row (a measured number with no pass/fail meaning): INFO.
   void info_row(const std::string& quantity, double value, double wall_seconds = NAN);
+  // An informative error: a measured deviation from a reference that no tolerance
+  // holds (e.g. one point of a convergence series whose order row is the check). INFO,
+  // with the reference and error columns filled so error-against-time plots keep it.
+  void info_error_row(const std::string& quantity, double value, double reference, double error,
+                      double wall_seconds = NAN);
 
   // Writes <out>/<case>.csv, prints the rows as a table and the pass / fail /
   // info counts; returns the exit code (1 when any row failed, else 0).

@@ -166,8 +166,12 @@ std::string label(const Result& r) {
 
 void report(Summary& s, const Result& r) {
   const std::string l = label(r);
-  s.error_row("amplitude " + l, r.fit.amplitude, stokes_amplitude, amplitude_error(r), INFINITY, r.seconds);
-  s.error_row("phase lead deg " + l, r.fit.lead_deg, stokes_lead_deg, phase_error(r), INFINITY);
+  // Each R's amplitude and phase are measurements, not checks: the thesis method's error is
+  // first order in 1/R (+108 % amplitude at R = 4, measured), so no single-R tolerance would be
+  // anything but a number picked to pass. The order rows over R and, in the full run, the
+  // extrapolated and wide-box rows against the 5 % / 5 deg targets are what passes or fails.
+  s.info_error_row("amplitude " + l, r.fit.amplitude, stokes_amplitude, amplitude_error(r), r.seconds);
+  s.info_error_row("phase lead deg " + l, r.fit.lead_deg, stokes_lead_deg, phase_error(r));
   s.error_row("no-slip residual/U_m " + l, r.max_slip, 0, r.max_slip, 0.01);
   s.info_row("effective radius excess cells " + l, effective_radius_excess(r));
   s.info_row("amplitude rigid internal term " + l, r.fit_rigid.amplitude);
