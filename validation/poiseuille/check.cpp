@@ -20,6 +20,13 @@
 // exact discrete solution (round-off), the continuous-profile error is
 // reported beside it, and MRT with the "magic" Lambda = 3/16 (slip zero) is
 // held to 1e-3 against the continuous profile.
+// Magic MRT is not exact at Re = 10: its error, 1.05e-7 (2 x 2 x 30), grows as
+// u_max^2 (1.07e-9 at u_max / 10) and vanishes with the energy rate s_e = 1/tau
+// (2.1e-11; s_eps and s_pi at 1/tau leave it at 1.05e-7). It is an O(Ma^2) term of
+// the thesis' s_e = 1.19 != s_nu, not a wall offset (the slip above does not depend
+// on u_max). So the magic wall is checked where that term is below round-off, at
+// u_max / 300 (Re = 1/30), against the parabola to the stop-criterion bound, and
+// the u_max^2 growth of the Re = 10 error is checked as an order in u_max.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -106,7 +113,23 @@ int main(int argc, char** argv) {
   {
     const auto r = run_channel(lbm::Collision::mrt, along, H, tau, u_max, true);
     summary.error_row("L2(u - parabola) mrt(magic) Re=10", r.error, 0.0, r.error, 1e-3, r.seconds);
-
+    // Stokes limit: the O(Ma^2) term is 1.05e-7 / 300^2 = 1.2e-12 here. 1e-10 bounds the
+    // rest: run_to_steady stops when the profile changes by < 1e-11 in 1000 steps, while
+    // the slowest mode decays by exp(-nu (pi/H)^2 1000) = 0.74 in 1000 steps, leaving
+    // <= 1e-11 / (1 - 0.74) = 4e-11 of transient; round-off of u is ~ eps f / u_max =
+    // 1.1e-16 * 0.33 / 3e-5 = 1e-12. (Measured 2.2e-11; BGK's exact discrete error at
+    // this u_max 1.8e-11.)
+    const auto stokes = run_channel(lbm::Collision::mrt, 2, H, tau, u_max / 300, true);
+    summary.error_row("L2(u - parabola) mrt(magic) Re=1/30 (Stokes limit)", stokes.error, 0.0,
+                      stokes.error, 1e-10, stokes.seconds);
+    // The Re = 10 error is the u_max^2 term: order 2 in u_max (a wall offset would give
+    // 0). 1.8 as for the resolution series below; the u_max / 10 error (1.1e-9) is 50
+    // times the stop-criterion floor, which moves the order by < 0.01.
+    const auto tenth = run_channel(lbm::Collision::mrt, 2, H, tau, u_max / 10, true);
+    const auto at_re10 = along == 2 ? r : run_channel(lbm::Collision::mrt, 2, H, tau, u_max, true);
+    summary.order_row("order in u_max of L2(u - parabola) mrt(magic) Re=10 and 1",
+                      validation::observed_order({u_max, u_max / 10}, {at_re10.error, tenth.error}),
+                      1.8, tenth.seconds);
   }
   // Resolution series at fixed tau: u_max scaled as 1/H (fixed Re/H^... diffusive).
   for (auto model : {lbm::Collision::bgk, lbm::Collision::mrt}) {
