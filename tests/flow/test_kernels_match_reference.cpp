@@ -20,11 +20,12 @@ struct Case {
   Forcing forcing;
   Viscosity viscosity;
   bool walls;
+  bool magic;  // MRT odd rates from Lambda = 3/16 (the default of every cilium run)
 };
 
 std::string name(const Case& k) {
   return lbm::to_string(k.collision) + "_" + lbm::to_string(k.forcing) + "_" +
-         lbm::to_string(k.viscosity) + (k.walls ? "_walls" : "_periodic");
+         lbm::to_string(k.viscosity) + (k.walls ? "_walls" : "_periodic") + (k.magic ? "_magic" : "");
 }
 
 double max_difference_after(const Case& k, int steps) {
@@ -35,6 +36,7 @@ double max_difference_after(const Case& k, int steps) {
   setup.forcing = k.forcing;
   setup.viscosity = k.viscosity;
   setup.params.tau = 0.83;
+  setup.params.mrt_magic = k.magic;
   setup.params.power_law = {0.04, k.viscosity == Viscosity::power_law ? 0.6 : 1.0, 0.52, 3.0};
   setup.params.force = {2e-5, -1e-5, 3e-6};
   if (k.walls) {
@@ -84,8 +86,10 @@ TEST(Kernels, EveryVariantMatchesTheReferenceToRoundOff) {
   for (auto col : {Collision::bgk, Collision::mrt})
     for (auto frc : {Forcing::none, Forcing::uniform, Forcing::field})
       for (auto vis : {Viscosity::newtonian, Viscosity::power_law})
-        for (bool walls : {false, true}) {
-          const Case k{col, frc, vis, walls};
-          EXPECT_LT(max_difference_after(k, 9), 1e-13) << name(k);
-        }
+        for (bool walls : {false, true})
+          for (bool magic : {false, true}) {
+            if (magic && col != Collision::mrt) continue;  // mrt_magic sets MRT rates only
+            const Case k{col, frc, vis, walls, magic};
+            EXPECT_LT(max_difference_after(k, 9), 1e-13) << name(k);
+          }
 }
