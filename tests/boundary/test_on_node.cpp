@@ -69,7 +69,10 @@ TEST(Outflow, RebuildsOnlyTheUnknownPopulations) {
     }
     outflow_convective(f, face, before, inner1, 0.25);
     for (int i = 0; i < Q; ++i) {
-      if (normal_component(face, i) > 0) EXPECT_DOUBLE_EQ(f[i], (before[i] + 0.25 * inner1[i]) / 1.25);
+      // Braced: EXPECT_* expands to an if/else, which an unbraced if would capture.
+      if (normal_component(face, i) > 0) {
+        EXPECT_DOUBLE_EQ(f[i], (before[i] + 0.25 * inner1[i]) / 1.25);
+      }
     }
   }
 }
