@@ -49,6 +49,8 @@ stress: build
 demo: build
 	bash reproductions/demo.sh $(BUILD)
 
+# Every figure that results/ and the committed run archives can give (paper-figures/make_all.py);
+# the reports go beside the figures, the committed ones stay (figures-chapterN rewrites those).
 figures:
 	$(PYTHON) paper-figures/make_all.py results
 
