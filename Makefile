@@ -46,7 +46,9 @@ stress: build
 	$(BUILD)/validation/stress/biofsi_filament_stress results/stress
 	$(PYTHON) paper-figures/stability_map.py results/stress/stability.csv
 
-demo: build
+# The demo builds only the biofsi program (the tests and validations are make test's).
+demo: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target biofsi
 	bash reproductions/demo.sh $(BUILD)
 
 # Every figure that results/ and the committed run archives can give (paper-figures/make_all.py);

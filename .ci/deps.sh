@@ -15,5 +15,9 @@ done
 echo "make deps: installing ${missing[*]}"
 sudo=""
 [[ $(id -u) -ne 0 ]] && sudo="sudo"
+echo "make deps: reading the package lists (apt-get update)"
 $sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# One progress line: the count of packages set up so far (with their dependencies);
+# pipefail (above) still stops on a failed install.
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}" |
+  awk '/^Setting up/ { n++; printf "\rmake deps: %d packages set up", n; fflush() } END { if (n) print "" }'

@@ -2,11 +2,7 @@
 // the pass / fail / info counts, and exits non-zero when any row failed, a row's
 // status is not PASS / FAIL / INFO, or a case wrote no file. INFO rows count
 // neither way: they are measured numbers with no pass/fail meaning.
-// fast-cpp-csv-parser trips GCC 12's -Wstringop-truncation in its own code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "csv_reader.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -55,11 +55,7 @@
 #include <string>
 #include <vector>
 
-// csv.h trips GCC 12's -Wstringop-truncation inside its own error class.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "csv_reader.hpp"
 
 #include "dpd/units.hpp"
 #include "membrane/dihedral_bending.hpp"

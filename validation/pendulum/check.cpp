@@ -31,11 +31,7 @@
 #include <string>
 #include <vector>
 
-// csv.h trips GCC 12's -Wstringop-truncation inside its own error class.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "csv_reader.hpp"
 
 #include "pendulum_case.hpp"
 #include "structure/filament.hpp"

@@ -70,11 +70,7 @@
 
 #include <omp.h>
 
-// csv.h trips GCC 12's -Wstringop-truncation inside its own error class.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "csv_reader.hpp"
 
 #include "hydrodynamic_radius.hpp"
 #include "sphere_case.hpp"

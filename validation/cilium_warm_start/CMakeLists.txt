@@ -1,0 +1,1 @@
+biofsi_validation_case(cilium_warm_start LIBS biofsi_cilium QUICK_TIMEOUT 400)
