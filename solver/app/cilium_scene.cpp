@@ -24,7 +24,8 @@ io::SceneSchema make_schema() {
       .real("fluid.density", 1000.0, "kg/m^3", "fluid density (Table 4.1)", Range::positive())
       .choice("fluid.collision", "mrt", {"bgk", "mrt"}, "collision operator")
       .flag("fluid.mrt_magic", true, "MRT with Lambda = 3/16: the half-way wall exact at any tau")
-      .real("fluid.tau", 2.0, "dt", "relaxation time; sets dt through eq. 11", Range::greater_than(0.5))
+      .real("fluid.tau", cilium::Resolution{}.tau, "dt", "relaxation time; sets dt through eq. 11",
+            Range::greater_than(0.5))
       .real("cilium.diameter", 0.2e-6, "m", "cilium diameter d; h = max(d/2, dx) (eq. 74)", Range::positive())
       .real("cilium.density", 1110.0, "kg/m^3", "cilium density rho_c (Table 4.1)", Range::positive())
       .choice("cilium.linear_density", "excess", {"excess", "printed", "total"},
@@ -41,7 +42,7 @@ io::SceneSchema make_schema() {
               "(INTERPRETATIONS.md: Cilium: basal spring units)")
       .choice("cilium.spring_quadratic", "stiffening", {"as_printed", "stiffening", "none"},
               "the alpha term: as printed (softening for alpha < 0), |alpha| (stiffening), or none")
-      .integer("resolution.cells_per_length", 20, "cells", "N = L / dx; ds = dx; W_d and H_d must be whole cells",
+      .integer("resolution.cells_per_length", cilium::Resolution{}.cells_per_length, "cells", "N = L / dx; ds = dx; W_d and H_d must be whole cells",
                Range::between(4, 400))
       .integer("run.min_periods", 2, "periods", "cycles before the periodic test may stop the run", Range::at_least(1))
       .integer("run.max_periods", 8, "periods", "cap on the number of cycles", Range::at_least(1))

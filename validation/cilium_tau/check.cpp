@@ -15,11 +15,11 @@
 // larger of 0.5 % of its tau = 2 value and a quarter of its N = 15 -> 20 change in the
 // resolution study (reproductions/chapter4/resolution/REPORT.md): a tau that moves no row
 // by more than a quarter of what the next grid refinement does keeps the answer.
-// Checked: for each part, the largest tau above 2 whose rows all stay within their bounds
-// (2 if none does) must equal the tau the profiles run with (kProfileTau, the `fluid.tau`
-// default of `biofsi cilium`) for the parts that the profiles' results depend on through
-// the coupled cilium (c); for (a) and (b), every tau's change within the bound. A
-// measurement that allows a larger tau fails the row, and so asks for the default to move.
+// For each part: the largest tau above 2 whose rows all stay within their bounds (2 if
+// none does). Checked for the oscillating baseline (c), whose rows the reports judge: it
+// must equal the tau the profiles run with (kProfileTau, the `fluid.tau` default of
+// `biofsi cilium`), so a measurement that allows a larger tau fails the row and asks for
+// the default to move. Reported for (a) and (b), which allow a larger tau than (c).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -87,44 +87,30 @@ public:
     return std::abs(value(case_name, tau, quantity) - ref) <= bound(ref, resolution_change);
   }
 
-  // One row per tau != 2 and quantity: the change against tau = 2 within the bound.
-  void check(const std::string& case_name, const std::string& quantity, double resolution_change) {
-    const double ref = value(case_name, kReferenceTau, quantity);
-    for (double tau : taus_) {
-      if (tau == kReferenceTau) continue;
-      const double at = value(case_name, tau, quantity);
-      summary_.error_row(case_name + " " + quantity + ": |change| tau=" + number(tau) + " vs tau=2", at, ref,
-                         std::abs(at - ref), bound(ref, resolution_change));
-    }
-  }
-
-  // The largest tau above 2 up to which every watched row stays within its bound, as an
-  // error row against the profiles' tau; each tau's changes are reported as info rows.
+  // The largest tau above 2 up to which every watched row stays within its bound (2 if
+  // none does), over `taus`; each tau's changes are reported as info rows. Checked (an
+  // error row against the profiles' tau) where the profiles' results depend on it.
   template <class Rows>
-  void check_largest_tau(const std::string& case_name, const Rows& rows) {
+  void largest_tau(const std::string& case_name, const Rows& rows, const std::vector<double>& taus, bool checked) {
     double largest = kReferenceTau;
-    for (double tau : baseline_taus_) {
-      if (tau <= kReferenceTau) continue;
+    bool still = true;
+    for (double tau : taus) {
+      if (tau == kReferenceTau) continue;
       bool all = true;
       for (const auto& row : rows) {
         const double ref = value(case_name, kReferenceTau, row.quantity), at = value(case_name, tau, row.quantity);
-        const bool ok = within_bound(case_name, tau, row.quantity, row.resolution_change);
         summary_.info_error_row(case_name + " " + row.quantity + ": |change| tau=" + number(tau) + " vs tau=2", at, ref,
                                 std::abs(at - ref), bound(ref, row.resolution_change));
-        all = all && ok;
+        all = all && within_bound(case_name, tau, row.quantity, row.resolution_change);
       }
-      if (!all) break;
-      largest = tau;
+      if (tau > kReferenceTau && still && all) largest = tau;
+      if (tau > kReferenceTau) still = still && all;
     }
-    for (double tau : baseline_taus_)  // below 2: how far tau = 2 itself is from the small-tau side (reported)
-      if (tau < kReferenceTau)
-        for (const auto& row : rows) {
-          const double ref = value(case_name, kReferenceTau, row.quantity), at = value(case_name, tau, row.quantity);
-          summary_.info_error_row(case_name + " " + row.quantity + ": |change| tau=" + number(tau) + " vs tau=2", at,
-                                  ref, std::abs(at - ref), bound(ref, row.resolution_change));
-        }
-    summary_.error_row(case_name + ": largest tau keeping every row within its bound = the profiles' tau", largest,
-                       kProfileTau, std::abs(largest - kProfileTau), 0);
+    const std::string quantity = case_name + ": largest tau keeping every row within its bound";
+    if (checked)
+      summary_.error_row(quantity + " = the profiles' tau", largest, kProfileTau, std::abs(largest - kProfileTau), 0);
+    else
+      summary_.info_row(quantity, largest);
   }
 
   void write_table(const std::filesystem::path& file) const {
@@ -161,9 +147,9 @@ void womersley_part(TauStudy& study) {
       study.add(name, tau, "wss_phase_deg", r.wss_phase_deg, r.seconds);
       study.add(name, tau, "wss_amplitude_error_vs_exact", r.wss_amplitude_error, r.seconds);
     }
-    // The WSS reference of every study: 0.5 % of its amplitude and of its phase lead.
-    study.check(name, "wss_amplitude_Pa", 0);
-    study.check(name, "wss_phase_deg", 0);
+    // The WSS reference of every study: 0.5 % of its amplitude and of its phase.
+    const Watched rows[] = {{"wss_amplitude_Pa", 0}, {"wss_phase_deg", 0}};
+    study.largest_tau(name, rows, study.taus(), false);
   }
 }
 
@@ -180,7 +166,8 @@ void equilibrium_part(TauStudy& study, int n) {
               clock.seconds());
   }
   // Its bound: a quarter of the baseline's tip-deflection refinement change (the same measure).
-  study.check(name, "tip_deflection_over_L", kBaselineRows[0].resolution_change);
+  const Watched rows[] = {{"tip_deflection_over_L", kBaselineRows[0].resolution_change}};
+  study.largest_tau(name, rows, study.taus(), false);
 }
 
 void baseline_part(TauStudy& study, int n, const std::filesystem::path& out, bool quick) {
@@ -201,7 +188,7 @@ void baseline_part(TauStudy& study, int n, const std::filesystem::path& out, boo
     for (const auto& row : kBaselineRows) study.add(name, tau, row.quantity, result.values.at(row.quantity), result.seconds);
     study.add(name, tau, "periods", result.periods, result.seconds);
   }
-  study.check_largest_tau(name, kBaselineRows);
+  study.largest_tau(name, kBaselineRows, study.baseline_taus(), true);
 }
 
 }  // namespace
