@@ -3,39 +3,42 @@
 // driven from rest by a body force density along the centreline, with receptor-ligand
 // adhesion (thesis section 6.1, Table 6.1; all values in DPD units, C_l = 1 um, C_e = kBT).
 //
-// Choices where the thesis is silent (each a scene key, written into the run's scene.ini):
-//  * the fluid starts at rest together with the cell: the thesis's CTC "accelerates" at the
-//    start in both vessels (6.2), which is the flow spinning up from rest; the viscous
-//    spin-up time R^2/(5.78 nu) ~ 18 is longer than a transit, as in the thesis;
-//  * release at y = 0, the middle of the 2 L_s = 60 long straight joining the periods, on
-//    the axis (H0 = 7 = D/2 above O); the transit ends when the centre has moved one
-//    period (200 along y in the curved vessel, L_c = 279.9 in the straight one: the same
-//    centreline length), "to reach the vessel outlet";
-//  * the membrane vertices are DPD particles of their own type: with plasma and cytoplasm
-//    fluid they interact like fluid (a = 25, gamma = 4.5: the no-slip coupling), with
-//    each other only through the membrane energy (a = gamma = 0), and plasma/cytoplasm bounce
-//    back from the membrane (MembraneSurface);
-//  * cell-wall contact: vertex-wall pairs repel with a_w = 200 (eight times the fluid's a) and
-//    have no dissipative force (gamma = 0); vertices that reach the wall reflect specularly
-//    (only the normal velocity reverses). a_w decides whether bonds form at all
-//    (reproductions/chapter6/contact, curved f = 30, seed 1, first contact at t = 3.0-4.2):
-//    a_w = 25 and 100 let the inertial impact flatten the membrane onto the wall (gap 0) and
-//    bind 29-34 receptors at once, 4-5 times the thesis's maximum of 7; 200 binds 2 (the gap
-//    touches 0 briefly), 300 and 400 none (the gap stays >= 0.178). 200 is a calibration on that
-//    one event, chosen to match the thesis's "few bonds, brief contacts"; the rest of the
-//    transit, the other cases and the straight vessel are then predictions (the thesis says
-//    nothing about the contact model). No friction: with the fluid's gamma the frozen wall
-//    particles held the contact vertices of a cell sliding at ~25 r_c per time unit while the
-//    rest moved on, and tore the membrane (a WLC spring past l_max at t = 3.08 of the curved
-//    f = 30 case, dt = 1e-3, a_w = 25);
-//  * the membrane's shear modulus mu0 = 14720 (63 uN/m, ten times Fedosov 2010's red cell):
-//    Table 6.1 has none; a CTC is stiffer than a red cell (Table 6.1's K_b is 15 times the
-//    red cell's), and with the red cell's 6.3 uN/m the membrane tore at its first wall
-//    contact (a WLC spring past l_max at t = 3.12 of the curved f = 30 case, with or
-//    without sub-cycling), where the DPD fluid's dynamic pressure n u^2 ~ 2000 far exceeds
-//    mu0 / R ~ 330;
-//  * receptors on mesh vertices (mesh level 4: 2562 vertices, n_r A_vertex = 0.46 <= 1),
-//    ligands uniformly over one period of the wall.
+// Choices where the thesis is silent (each a scene key, written into the run's scene.ini); each
+// item names its reproductions/INTERPRETATIONS.md entry, which gives the reasons in full:
+//  * start and end of the transit (6.1-6.2: the CTC "accelerates" at the start and travels "to
+//    reach the vessel outlet"): fluid and cell start at rest, so the acceleration is the flow
+//    spinning up, over R^2/(5.78 nu) ~ 18, longer than a transit (`biofsi ctc-describe` prints
+//    it); the cell is released on the axis (cell.release_height = 7 = D/2 above O) at
+//    cell.release_y = 0, the middle of the 2 L_s = 60 long straight joining two periods; the
+//    transit ends when the centre has moved run.transit_fraction = 1 period (200 along y in the
+//    curved vessel, L_c = 279.9 in the straight one: the same centreline length). Entry "CTC:
+//    start from rest, release and end of the transit";
+//  * the membrane vertices are DPD particles of their own type: with plasma and cytoplasm they
+//    interact like fluid (cell.membrane_repulsion = 25, cell.membrane_friction = 4.5: the no-slip
+//    coupling), with each other only through the membrane energy (a = gamma = 0), and plasma and
+//    cytoplasm bounce back off the membrane (MembraneSurface). Measured by the leak count of every
+//    run: 0 for the cell at rest (validate_ctc_cell, tests/ctc/test_system.cpp), the leak rows of
+//    reproductions/chapter6/REPORT.md for the transits. Entry "CTC: membrane particles and the
+//    plasma/cytoplasm separation";
+//  * cell-wall contact: vertex-wall pairs repel with cell.membrane_wall_repulsion a_w = 200
+//    (eight times the fluid's a) and have no dissipative force (cell.membrane_wall_friction = 0:
+//    with the fluid's gamma the wall holds the contact vertices of the sliding cell and tears the
+//    membrane); vertices that reach the wall reflect specularly (only the normal velocity
+//    reverses). a_w decides whether bonds form at all: over the first wall contact of the curved
+//    f = 30 case (`make reproduce-chapter6-contact`, reproductions/chapter6/contact/REPORT.md;
+//    seed 1, t <= 4.2) a_w = 25 and 100 flatten the membrane onto the wall (gap 0) and bind 29-34
+//    receptors at once, 4-5 times the thesis's maximum of 7; 200 binds 2; 300 and 400 none (the
+//    gap stays >= 0.178). 200 is a calibration on that one event to the thesis's "few bonds,
+//    brief contacts"; the rest of the transit, the other cases and the straight vessel are
+//    predictions. Entry "CTC: cell-wall contact";
+//  * the membrane's shear modulus (Table 6.1 has none): cell.shear_modulus mu0 = 14720 (63 uN/m,
+//    ten times Fedosov 2010's red cell), as a CTC is stiffer than a red cell and the red cell's
+//    value tears at the first wall contact; tests/membrane/test_shear_modulus.cpp checks that the
+//    network has the mu0 asked for. Entry "CTC: membrane shear modulus";
+//  * receptors on mesh vertices, ligands uniformly over one period of the wall: cell.mesh_level
+//    = 4 (2562 vertices) gives n_r A_vertex = 0.46 <= 1, and a mesh that would put more than one
+//    receptor on a vertex is refused (CtcParameters::validate; ctc_coarse_mesh in
+//    tests/app/bad_scenes.sh). Entry "CTC: receptor and ligand placement".
 #include <cstdint>
 #include <string>
 
