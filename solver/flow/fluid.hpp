@@ -54,7 +54,8 @@ public:
   // Sets one cell's current (incoming) populations.
   void set_populations(int x, int y, int z, const Populations& f);
 
-  // One time step: boundary links, on-node boundaries, stream-collide.
+  // One time step: stream-collide, then boundary links, then on-node boundaries
+  // (solver/README.md: One time step of Fluid).
   void step();
 
   // The current (pre-collision) populations and their moments.

@@ -86,7 +86,7 @@ inline CellMoments cell_moments(const double* f, const double* force) {
 
 // The MRT and power-law collisions work on a block of W cells at once,
 // f[i][w], each row read as one Pack<W> (W = native_pack_width in the bulk
-// sweep). W = 1 is the single-cell form used by boundary nodes and analysis.
+// sweep). W = 1 is the single-cell form: the tail of a row, and collide_cell.
 template <int W>
 struct Block {
   double f[Q][W];

@@ -2,7 +2,7 @@
 // The run-time choices of a fluid and the parameters the collision needs.
 // The stream-collide kernel is compiled for every combination of
 // {BGK, MRT} x {no force, uniform force, force field} x {Newtonian, power-law}
-// (kernel.hpp); a scene picks one at run time and pays only for what it uses.
+// (flow/fluid.cpp: pick_variant); a scene picks one at run time and pays only for what it uses.
 #include <array>
 #include <string>
 
