@@ -87,7 +87,7 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
 struct Resolution {
   int cells_per_length = 20;  // N = L / dx; ds = dx
   // Sets dt (eq. 11). 2: the largest tau that keeps the oscillating baseline's rows within
-  // their bounds (validate_cilium_tau; reproductions/chapter4/tau/README.md).
+  // their bounds (validate_cilium_tau; reproductions/chapter4/levers/README.md).
   double tau = 2.0;
   lbm::Collision collision = lbm::Collision::mrt;
   bool mrt_magic = true;      // exact half-way wall for any tau (INTERPRETATIONS.md:
