@@ -59,6 +59,30 @@ inline constexpr Matrix19 M_inverse = [] {
   return inv;
 }();
 
+// Inversion symmetry c -> -c of D3Q19: the rest population (direction 0) and nine pairs
+// (i, opposite[i]). Each row of M is even (M[r][opposite i] = M[r][i]: density, energy,
+// stresses) or odd (= -M[r][i], and M[r][0] = 0: momentum, heat fluxes, third order), and
+// M^-1 = M^T diag(1/|row|^2) inherits it column by column. So an even moment needs only
+// f_i + f_-i and the rest population, an odd one only f_i - f_-i, and back, f_i and f_-i
+// are the sum and the difference of the even and odd parts of (M^-1 dm)_i: half the
+// multiply-adds of the dense transforms (lbm/collision.hpp, collide_mrt).
+static_assert(opposite[0] == 0, "direction 0 is the rest population");
+inline constexpr std::array<int, 9> pair_first = [] {
+  std::array<int, 9> first{};
+  int k = 0;
+  for (int i = 1; i < Q; ++i)
+    if (i < opposite[i]) first[k++] = i;
+  return first;
+}();
+inline constexpr std::array<bool, Q> even_row = [] {
+  std::array<bool, Q> even{};
+  for (int r = 0; r < Q; ++r) {
+    even[r] = true;
+    for (int i = 0; i < Q; ++i) even[r] = even[r] && M[r][opposite[i]] == M[r][i];
+  }
+  return even;
+}();
+
 // Relaxation rates of the thesis (after eq. 23; INTERPRETATIONS.md: LBM: MRT relaxation rates
 // and the magic wall): conserved moments 1
 // (needed with forcing), s1 = 1.19, s2 = s10 = s12 = 1.4, s4 = s6 = s8 = 1.2,

@@ -263,13 +263,25 @@ template <bool forced, int W>
   using lattice::M;
   using lattice::M_inverse;
   using P = Pack<W>;
-  // m = M f (only the nonzero entries of M: lattice/sparse_terms.hpp).
+  using lattice::even_row;
+  using lattice::pair_first;
+  // m = M f over the sums and differences of opposite populations (lattice/mrt.hpp:
+  // pair_first), with only the nonzero entries of M (lattice/sparse_terms.hpp).
+  const P rest = load_pack<W>(b.f[0]);
+  P sum[9], dif[9];
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    const P a = load_pack<W>(b.f[pair_first[k]]), o = load_pack<W>(b.f[lattice::opposite[pair_first[k]]]);
+    sum[k] = a + o;
+    dif[k] = a - o;
+  }
   P dm[Q];
 #pragma GCC unroll 19
   for (int r = 0; r < Q; ++r) {
     P s{};
-#pragma GCC unroll 19
-    for (int i = 0; i < Q; ++i) lattice::add_term(s, M[r][i], load_pack<W>(b.f[i]));
+    if (even_row[r]) lattice::add_term(s, M[r][0], rest);
+#pragma GCC unroll 9
+    for (int k = 0; k < 9; ++k) lattice::add_term(s, M[r][pair_first[k]], even_row[r] ? sum[k] : dif[k]);
     dm[r] = s;
   }
   // Rates per cell: s_nu = 1/tau; "magic" relaxes every odd non-conserved
@@ -331,13 +343,23 @@ template <bool forced, int W>
     dm[14] += (1.0 - 0.5 * sn) * (uy * Fz + uz * Fy);
     dm[15] += (1.0 - 0.5 * sn) * (ux * Fz + uz * Fx);
   }
-  // f += M^-1 dm.
-#pragma GCC unroll 19
-  for (int i = 0; i < Q; ++i) {
+  // f += M^-1 dm: the rest population from the even moments; each pair from the even
+  // part E and the odd part O of column i, f_i += E + O, f_-i += E - O.
+  {
     P d{};
 #pragma GCC unroll 19
-    for (int r = 0; r < Q; ++r) lattice::add_term(d, M_inverse[i][r], dm[r]);
-    store_pack<W>(b.f[i], load_pack<W>(b.f[i]) + d);
+    for (int r = 0; r < Q; ++r)
+      if (even_row[r]) lattice::add_term(d, M_inverse[0][r], dm[r]);
+    store_pack<W>(b.f[0], rest + d);
+  }
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    const int i = pair_first[k], o = lattice::opposite[i];
+    P e{}, d{};
+#pragma GCC unroll 19
+    for (int r = 0; r < Q; ++r) lattice::add_term(even_row[r] ? e : d, M_inverse[i][r], dm[r]);
+    store_pack<W>(b.f[i], load_pack<W>(b.f[i]) + (e + d));
+    store_pack<W>(b.f[o], load_pack<W>(b.f[o]) + (e - d));
   }
 }
 
