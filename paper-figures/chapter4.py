@@ -585,9 +585,9 @@ FACTS = """\
   the quadratic spring term").** M = L (k theta + |alpha| theta |theta|): k and alpha read as 'force at the
   cilium length' (force_at_length units; read as N m/rad the base would be clamped, k L / K_b ~ 2e6), and the
   quadratic term taken as STIFFENING, chosen by comparison with the thesis: with alpha < 0 as printed the
-  moment turns over at 2.6 deg and the cilium collapsed onto the wall in the first period; alpha = 0 gives
-  about +-28 deg basal rotation; the stiffening choice gives about +-10 deg at 10 cells per L against the
-  thesis's +-14.2 deg (solver/cilium/parameters.hpp).
+  moment turns over at 2.6 deg and the cilium folds onto the wall within 0.07 T; alpha = 0 gives
+  +-29.6 deg basal rotation; the stiffening choice gives +-10.5 deg at 10 cells per L against the
+  thesis's +-14.2 deg (measured: reproductions/chapter4/attribution/README.md).
 * **Linear density.** The excess density rho_d = (rho_c - rho) pi d^2 / 4 = 3.46e-12 kg/m (eq. 50 has the
   excess on its left-hand side; Table 4.1 prints 8.72e-12, which matches neither).
 * **K_s = 1e-7 N** (stretching stiffness, not given in the thesis): keeps the stretch below 0.5 %.
@@ -614,11 +614,13 @@ WSS decrease {get('wss_decrease_percent'):.1f} % (~19), OSI-affected area {get('
 of the wall (> 0.5), MTS propagation {get('mts_location_max_over_L'):.2f} L (0.56), tip-deflection lag
 {get('phase_lag_tip_deflection_deg'):.1f} deg (> 90).
 
-* **Basal rotation, heights.** The basal angle follows the spring choice more than anything else: the
-  stiffening quadratic term holds the base below the thesis's +-14.2 deg, the linear spring (alpha = 0)
-  overshoots to about +-28 deg, so the thesis's effective spring lies between the two readings of eq. 104.
-  A stiffer base leaves more of the bending to the shaft, and the cilium stands taller on average than
-  the thesis's 0.55 L while the peak deflection, set by the drag, stays close to eq. 106.
+* **Basal rotation, heights.** The basal angle follows the spring reading (measured,
+  reproductions/chapter4/attribution/README.md): the stiffening quadratic term holds the base at +-10.5 deg,
+  the linear spring (alpha = 0) gives +-29.6 deg, so the thesis's +-14.2 deg lies between the two readings
+  of eq. 104, while the grid (N = 10 -> 20) and tau (1 -> 8) move it by less than 0.5 deg. The spring
+  barely moves the rest: with alpha = 0 the mean height rises by 0.013 L and the tip deflection by
+  0.004 L, so the mean height's distance from the thesis's 0.55 L is the grid's (0.69 -> 0.63 from
+  N = 10 to 20, chapter4/resolution/REPORT.md), not the spring's.
 * **Drag-driven quantities (WSS decrease, OSI area, deflection).** At 10 cells per L the IB delta
   (h = dx = 6 cilium radii) spreads the cilium's force over a wide cylinder: more drag per length and a
   larger blocked region near the wall, the likely reason for a WSS decrease above the thesis's ~19 % and a
