@@ -94,6 +94,42 @@ run_case() {  # name: runs its command line, then moves the run folder to OUT/<n
 export -f run_case
 export out
 
+# What the pending cilium cases cost, before they start: each case's cell updates per period
+# (biofsi cilium --plan) at the one-thread rate make bench measured for the coupled step at
+# the nearest resolution (results/bench/cilium_step.csv, or BENCH_CSV), up to run.max_periods.
+plan_cost() {
+  local bench_csv=${BENCH_CSV:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/results/bench/cilium_step.csv}
+  [[ -s $bench_csv ]] || bench_csv=""
+  local total_hours=0 name line plan n per_period max_p rate
+  for name in "${pending[@]}"; do
+    line=$(awk -v n="$name" '$NF == n' "$out/commands.txt" | head -1)
+    plan=$(eval "${line% --results *} --plan" 2>&1 | grep '^plan:') || { echo "sweep: plan: $name: $plan"; continue; }
+    n=$(sed 's/.*cells_per_length=\([0-9]*\).*/\1/' <<< "$plan")
+    per_period=$(sed 's/.*cell_updates_per_period=\([^ ]*\).*/\1/' <<< "$plan")
+    max_p=$(sed 's/.*max_periods=\([0-9]*\).*/\1/' <<< "$plan")
+    if [[ -n $bench_csv ]]; then
+      # The one-thread row of the nearest N: "N rate" (case baseline_N<N>_..., columns by header).
+      rate=$(awk -F, -v n="$n" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+        $col["threads"] == 1 { split($1, a, "_"); m = substr(a[2], 2) + 0; d = (m > n ? m - n : n - m);
+          if (best == "" || d < best) { best = d; r = m " " $col["cell_mlups"] } } END { print r }' "$bench_csv")
+    fi
+    if [[ -n ${rate:-} ]]; then
+      read -r bench_n mlups <<< "$rate"
+      hours=$(awk -v c="$per_period" -v p="$max_p" -v r="$mlups" 'BEGIN { printf "%.3g", c * p / (r * 1e6) / 3600 }')
+      total_hours=$(awk -v a="$total_hours" -v b="$hours" 'BEGIN { print a + b }')
+      echo "sweep: plan: $name: N = $n, $per_period cell updates per period, up to $max_p periods:" \
+           "at most $hours core-hours at $mlups MLUPS (make bench, N = $bench_n, 1 thread)"
+    else
+      echo "sweep: plan: $name: N = $n, $per_period cell updates per period, up to $max_p periods" \
+           "(no results/bench/cilium_step.csv: make bench measures the rate)"
+    fi
+  done
+  [[ -n ${rate:-} ]] && echo "sweep: plan: at most $total_hours core-hours in all, about" \
+    "$(awk -v h="$total_hours" -v j="$jobs" 'BEGIN { printf "%.3g", h / j }') h at $jobs jobs"
+  return 0
+}
+[[ $program == cilium && ${#pending[@]} -gt 0 ]] && plan_cost
+
 echo "sweep: ${#pending[@]} of $total cases to run, $jobs at a time ($profile profile) -> $out"
 failed=0
 if [[ ${#pending[@]} -gt 0 ]]; then

@@ -56,12 +56,18 @@ int cilium_command(const CommandLine& cl) {
   c.control.resume = cl.resume.has_value();
   if (cl.from) c.control.warm_start = warm_start_source(*cl.from, scene);
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
+  // Both channels' cells (the reference: one nz-cell column) times the steps of a period.
+  const double per_period = double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period;
   std::printf("biofsi cilium: %d x %d x %d cells, tau %.3g, dx %.3g m, dt %.3g s, %.0f steps per period,"
-              " h = %.2f cells; cost up to %.3g cell updates (%d periods; the reference is one %d-cell column)\n",
+              " h = %.2f cells; cost up to %.3g cell updates (%d periods)\n",
               s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
-              double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period * c.control.max_periods,
-              c.control.max_periods, s.extent.nz);
+              per_period * c.control.max_periods, c.control.max_periods);
   std::fflush(stdout);
+  if (cl.plan) {  // one line for scripts (reproductions/sweep.sh sums it over a sweep)
+    std::printf("plan: cells_per_length=%d cells=%ld steps_per_period=%.0f max_periods=%d cell_updates_per_period=%.6g\n",
+                c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
+    return exit_code::done;
+  }
   io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume)
                                    : io::RunDirectory::create(cl.results, scene,
                                                               {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);

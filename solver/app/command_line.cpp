@@ -38,7 +38,8 @@ po::options_description options_for(const Subcommand& sub) {
   if (sub.command == Command::cilium)
     o.add_options()("resume", po::value<std::string>(), "continue the run in this folder from its last checkpoint")(
         "from", po::value<std::string>(),
-        "warm start: begin from this run's last whole cycle (same case, another resolution or tau)");
+        "warm start: begin from this run's last whole cycle (same case, another resolution or tau)")(
+        "plan", "print the run's size and cost (a 'plan:' line) and stop: no run folder is made");
   if (sub.takes_run_options)
     o.add_options()("results", po::value<std::string>()->default_value("results"), "results root folder")(
         "run-id", po::value<std::string>(), "run folder name (default: the start time)");
@@ -71,6 +72,7 @@ CommandLine read_options(const Subcommand& sub, const std::vector<std::string>& 
   cl.scene = vm["scene"].as<std::string>();
   if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("from")) cl.from = vm["from"].as<std::string>();
+  cl.plan = vm.count("plan") > 0;
   if (sub.takes_run_options) {
     cl.results = vm["results"].as<std::string>();
     if (vm.count("run-id")) cl.run_id = vm["run-id"].as<std::string>();
@@ -101,6 +103,8 @@ std::string usage_text() {
        "      continue an interrupted cilium run from its last whole-cycle checkpoint (bit for bit)\n"
        "  biofsi cilium SCENE.ini --from RUN_DIR [--set key=value ...] [--results DIR] [--run-id ID]\n"
        "      warm start: the same case at another resolution or tau, from RUN_DIR's last whole cycle\n"
+       "  biofsi cilium SCENE.ini --plan [--set key=value ...]\n"
+       "      print the run's size and cost in cell updates, and stop (no run folder)\n"
        "  biofsi cilium-keys\n"
        "      print every key of a cilium scene\n"
        "  biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"

@@ -6,6 +6,7 @@
 //   biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi cilium --resume RUN_DIR [--set run.key=value ...]
 //   biofsi cilium SCENE.ini --from RUN_DIR [--set key=value ...] [--results DIR] [--run-id ID]
+//   biofsi cilium SCENE.ini --plan [--set key=value ...]
 //   biofsi cilium-keys
 //   biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
 //   biofsi ctc-describe SCENE.ini [--set key=value ...]
@@ -29,6 +30,7 @@ struct CommandLine {
   std::optional<std::string> run_id;
   std::optional<std::filesystem::path> resume;  // biofsi cilium --resume RUN_DIR
   std::optional<std::filesystem::path> from;    // biofsi cilium --from RUN_DIR (a warm start)
+  bool plan = false;                            // biofsi cilium --plan: print the cost, run nothing
 };
 
 // A malformed command line: the message says what is wrong.

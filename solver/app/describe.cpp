@@ -43,13 +43,12 @@ class Table {
 
 bool power_law(const FluidCase& c) { return c.setup.viscosity == lbm::Viscosity::power_law; }
 
-double nu_of_tau(double tau) { return (tau - 0.5) / 3.0; }  // eq. 11, dt = dx = 1
 
 // The viscosity of Re and Wo: nu, or for the power-law fluid the viscosity
 // at the characteristic shear rate u0/D, nu_c = m (u0/D)^(n-1), with which
 // u0 D / nu_c is Re_PL of eq. 114.
 double characteristic_viscosity(const FluidCase& c) {
-  if (!power_law(c)) return nu_of_tau(c.setup.params.tau);
+  if (!power_law(c)) return lattice::viscosity_of_tau(c.setup.params.tau);
   const auto& pl = c.setup.params.power_law;
   if (!(c.reference.velocity > 0)) return pl.m;
   return pl.m * std::pow(c.reference.velocity / c.reference.length, pl.n - 1);
@@ -78,11 +77,11 @@ void add_model(Table& t, const io::Scene& scene, const FluidCase& c) {
 // Where nu = m gammadot^(n-1) leaves [nu(tau_min), nu(tau_max)] and is clamped.
 void add_tau_bounds(Table& t, const FluidCase& c) {
   if (!power_law(c)) {
-    t.add("tau", g(c.setup.params.tau) + " (nu = " + g(nu_of_tau(c.setup.params.tau)) + ")");
+    t.add("tau", g(c.setup.params.tau) + " (nu = " + g(lattice::viscosity_of_tau(c.setup.params.tau)) + ")");
     return;
   }
   const auto& pl = c.setup.params.power_law;
-  const double nu_lo = nu_of_tau(pl.tau_min), nu_hi = nu_of_tau(pl.tau_max);
+  const double nu_lo = lattice::viscosity_of_tau(pl.tau_min), nu_hi = lattice::viscosity_of_tau(pl.tau_max);
   t.add("power law (eq. 108)", "nu = m gammadot^(n-1), m = " + g(pl.m) + ", n = " + g(pl.n));
   t.add("tau bounds", interval(pl.tau_min, pl.tau_max) + " -> nu in " + interval(nu_lo, nu_hi));
   if (pl.n != 1) {
@@ -98,10 +97,10 @@ void add_tau_bounds(Table& t, const FluidCase& c) {
 void add_channel_wall(Table& t, const FluidCase& c) {
   if (c.forcing.type == ForcingType::none) return;
   const double a = c.forcing.peak_magnitude() / c.reference_density, D = c.reference.length;
-  const double m = power_law(c) ? c.setup.params.power_law.m : nu_of_tau(c.setup.params.tau);
+  const double m = power_law(c) ? c.setup.params.power_law.m : lattice::viscosity_of_tau(c.setup.params.tau);
   const double n = power_law(c) ? c.setup.params.power_law.n : 1.0;
   const double rate = std::pow(a * D / (2 * m), 1 / n);
-  double tau = 0.5 + 3 * m * std::pow(rate, n - 1);
+  double tau = lattice::tau_of_viscosity(m * std::pow(rate, n - 1));
   if (power_law(c)) tau = std::clamp(tau, c.setup.params.power_law.tau_min, c.setup.params.power_law.tau_max);
   t.add("channel wall", "shear stress " + g(a * D / 2 * c.reference_density) + ", shear rate " + g(rate) + ", tau " +
                             g(tau) + " (steady plane channel, walls D apart)");
@@ -115,7 +114,7 @@ void add_numbers(Table& t, const io::Scene& scene, const FluidCase& c) {
   if (power_law(c)) {
     const auto& pl = c.setup.params.power_law;
     t.add("Re_PL = u0^(2-n) D^n / m", g(units::reynolds_power_law(u0, D, pl.m, pl.n)) + " (eq. 114)");
-    t.add("nu_c = m (u0/D)^(n-1)", g(nu) + " (tau " + g(0.5 + 3 * nu) + "; Re = u0 D / nu_c = Re_PL)");
+    t.add("nu_c = m (u0/D)^(n-1)", g(nu) + " (tau " + g(lattice::tau_of_viscosity(nu)) + "; Re = u0 D / nu_c = Re_PL)");
   } else {
     t.add("Re = u0 D / nu", g(units::reynolds(u0, D, nu)));
   }

@@ -107,7 +107,7 @@ double largest_prescribed_speed(const FluidCase& c) {
 double channel_peak_velocity(const FluidCase& c, double D) {
   const double a = c.forcing.peak_magnitude() / c.reference_density;
   if (c.setup.viscosity == lbm::Viscosity::newtonian) {
-    const double nu = (c.setup.params.tau - 0.5) / 3.0;
+    const double nu = lattice::viscosity_of_tau(c.setup.params.tau);
     return a * D * D / (8 * nu);
   }
   const auto& pl = c.setup.params.power_law;

@@ -47,7 +47,7 @@ std::vector<CellState> source_states(const CiliumChannel& source) {
         c[0] = cs2 * (m.rho - 1.0) * ps;
         for (int a = 0; a < 3; ++a) c[kVelocity + a] = m.u[a] * vs;
         for (int k = 0; k < 6; ++k) c[kStress + k] = sigma[k] * ps;
-        c[kViscosity] = (f.local_tau(x, y, z) - 0.5) * cs2 * nus;
+        c[kViscosity] = lattice::viscosity_of_tau(f.local_tau(x, y, z)) * nus;
       }
   return s;
 }
@@ -92,7 +92,7 @@ lattice::Populations populations_of(const CellState& c, const units::LatticeUnit
   const double ps = u.scale(dim::pressure), vs = u.scale(dim::velocity);
   const double rho = 1.0 + c.v[0] / (cs2 * ps);
   const lattice::Vec3 vel{c.v[kVelocity] / vs, c.v[kVelocity + 1] / vs, c.v[kVelocity + 2] / vs};
-  const double tau = 0.5 + c.v[kViscosity] / u.scale(dim::kinematic_viscosity) / cs2;
+  const double tau = lattice::tau_of_viscosity(c.v[kViscosity] / u.scale(dim::kinematic_viscosity));
   std::array<double, 6> pi;  // xx yy zz xy yz xz
   for (int k = 0; k < 6; ++k) pi[std::size_t(k)] = -c.v[kStress + k] / ps / (1.0 - 0.5 / tau);
   lattice::Populations f = lattice::equilibrium(rho, vel);

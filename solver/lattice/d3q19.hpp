@@ -11,6 +11,10 @@ namespace biofsi::lattice {
 inline constexpr int Q = 19;
 inline constexpr double cs2 = 1.0 / 3.0;  // speed of sound squared, c_s^2 = c^2/3
 
+// Eq. 11 in lattice units (dx = dt = 1): nu = (tau - 1/2) c_s^2, and tau from nu.
+constexpr double viscosity_of_tau(double tau) { return (tau - 0.5) * cs2; }
+constexpr double tau_of_viscosity(double nu) { return 0.5 + nu / cs2; }
+
 inline constexpr std::array<std::array<int, 3>, Q> c = {{
     {0, 0, 0},                                                   // 0
     {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},  {0, -1, 0},            // 1-4

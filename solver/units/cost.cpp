@@ -51,7 +51,7 @@ void check_tau(double tau, double tau_min) {
   if (!(tau > tau_min))
     throw UnitsError("relaxation time tau = " + six_digits(tau) + " is too small: allowed (" +
                      six_digits(tau_min) + ", inf); lattice viscosity (tau - 0.5)/3 = " +
-                     short_number((tau - 0.5) * cs2) + " (eq. 11)");
+                     short_number(lattice::viscosity_of_tau(tau)) + " (eq. 11)");
 }
 
 void check_mach(const LatticeUnits& units, double velocity, double mach_max) {

@@ -33,7 +33,7 @@ LatticeUnits LatticeUnits::from_tau(LengthScale length, double viscosity, double
   if (!(tau > 0.5) || !std::isfinite(tau))
     throw UnitsError("relaxation time tau = " + g(tau) +
                      " is not allowed: need tau > 0.5 (nu = (tau - 0.5) c_s^2 dt, eq. 11, must be positive)");
-  const double dt = (tau - 0.5) * cs2 * dx * dx / viscosity;
+  const double dt = lattice::viscosity_of_tau(tau) * dx * dx / viscosity;
   return LatticeUnits(dx, dt, density, viscosity, tau);
 }
 

@@ -8,9 +8,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "lattice/d3q19.hpp"
+
 namespace biofsi::units {
 
-inline constexpr double cs2 = 1.0 / 3.0;  // c_s^2 of D3Q19 in lattice units (c_s = c/sqrt(3))
+using lattice::cs2;  // c_s^2 of D3Q19 in lattice units (c_s = c/sqrt(3))
 
 // Exponents of length, time and mass.
 struct Dimension {
@@ -63,7 +65,7 @@ class LatticeUnits {
   double density() const { return rho_; }           // kg/m^3, lattice density 1
   double viscosity() const { return nu_; }          // m^2/s
   double tau() const { return tau_; }
-  double lattice_viscosity() const { return (tau_ - 0.5) * cs2; }  // eq. 11 with dt = 1
+  double lattice_viscosity() const { return lattice::viscosity_of_tau(tau_); }  // eq. 11 with dt = 1
 
   double scale(Dimension d) const;  // SI value of one lattice unit of dimension d
   double to_lattice(double value, Dimension d) const { return value / scale(d); }

@@ -122,6 +122,26 @@ group_cilium() {
   else fail "cilium resume: series.csv differs from the uninterrupted run"; fi
   expect_bad cilium_resume_physics "only run.* keys may change on a resume" \
     cilium --resume "$results/smoke/part" --set flow.womersley=1.0
+  # Warm start: another case is refused naming the key and both values; a folder without a
+  # run or without a checkpoint is refused; the same case at another tau starts and ends.
+  expect_bad cilium_from_other_case "--from $results/smoke/whole: flow.womersley = 0.6 there, 1 here" \
+    cilium "$c/smoke.ini" --from "$results/smoke/whole" --set flow.womersley=1.0
+  expect_bad cilium_from_no_run "no run there (scene.ini missing)" cilium "$c/smoke.ini" --from "$work"
+  mkdir -p "$work/no_checkpoint" && cp "$results/smoke/whole/scene.ini" "$work/no_checkpoint/"
+  expect_bad cilium_from_no_checkpoint "no checkpoint there" cilium "$c/smoke.ini" --from "$work/no_checkpoint"
+  expect_bad cilium_from_and_resume "--resume RUN_DIR takes its scene, id and start from RUN_DIR" \
+    cilium --resume "$results/smoke/part" --from "$results/smoke/whole"
+  if "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id warm --set fluid.tau=1.5 \
+       --from "$results/smoke/whole" >"$work/out" 2>"$work/err" &&
+     grep -q '"status": "finished"' "$results/smoke/warm/run.json" &&
+     grep -q '^[1-9][0-9]*,warm_start_from_cells_per_length$' "$results/smoke/warm/summary.csv"; then
+    pass "cilium warm start"
+  else fail "cilium warm start: $(tail -c 300 "$work/err")"; fi
+  # --plan: the size and cost in one line, exit 0, no run folder.
+  if "$biofsi" cilium "$c/smoke.ini" --plan --results "$work/plan" >"$work/out" 2>"$work/err" &&
+     grep -q '^plan: cells_per_length=[0-9]* cells=[0-9]* steps_per_period=[0-9]* max_periods=[0-9]* cell_updates_per_period=' "$work/out" &&
+     [[ ! -e "$work/plan" ]]; then pass "cilium --plan"
+  else fail "cilium --plan: $(cat "$work/out" "$work/err")"; fi
 }
 
 group_bad() {

@@ -5,6 +5,7 @@
 //   case          baseline_N<N>_<nx>x<ny>x<nz>
 //   cells         of the cilium box
 //   tau           the `fluid.tau` default of `biofsi cilium` (cilium/parameters.hpp)
+//   threads       OpenMP threads (make bench runs 1 and 2; the sweeps run one per case)
 //   steps_per_s   whole coupled steps (cilium channel + reference column) per second
 //   cell_mlups    cell updates of both channels per second / 1e6
 //   kernel_mlups  flow::Fluid alone, the cilium channel's variant and box, no IB
@@ -13,12 +14,15 @@
 //   coupled_over_kernel  cell_mlups / kernel_mlups (1 = the IB and the reference are free)
 //   reference_column_s, reference_box_s  one step of the column reference, and what the
 //                 full-box reference it replaced costs (the saving of the column)
-// Medians of 5 repetitions after a warm-up. OMP threads as the environment sets them.
+// Medians of 5 repetitions after a warm-up. OMP threads as the environment sets them
+// (small boxes stay single-threaded: flow/fluid.cpp's bulk sweep).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
 #include <vector>
+
+#include <omp.h>
 
 #include "cilium/channel.hpp"
 
@@ -69,8 +73,8 @@ void bench(int cells_per_length, long steps) {
   const auto& e = channel.setup().extent;
   const double cells = double(e.cells()), both = cells + double(column.setup().extent.cells());
   const double mlups = both / coupled / 1e6, kernel_mlups = cells / kernel_s / 1e6;
-  std::printf("baseline_N%d_%dx%dx%d,%.0f,%g,%.4g,%.4g,%.4g,%.4f,%.4f,%.4f,%.4g,%.4g\n", cells_per_length, e.nx, e.ny,
-              e.nz, cells, r.tau, 1 / coupled, mlups, kernel_mlups, ib / fluid, 1 - (fluid + ib + column_s) / coupled,
+  std::printf("baseline_N%d_%dx%dx%d,%.0f,%g,%d,%.4g,%.4g,%.4g,%.4f,%.4f,%.4f,%.4g,%.4g\n", cells_per_length, e.nx,
+              e.ny, e.nz, cells, r.tau, omp_get_max_threads(), 1 / coupled, mlups, kernel_mlups, ib / fluid, 1 - (fluid + ib + column_s) / coupled,
               mlups / kernel_mlups, column_s, box_s);
   std::fflush(stdout);
 }
@@ -78,7 +82,7 @@ void bench(int cells_per_length, long steps) {
 }  // namespace
 
 int main() {
-  std::printf("case,cells,tau,steps_per_s,cell_mlups,kernel_mlups,ib_fraction,rest_fraction,coupled_over_kernel,"
+  std::printf("case,cells,tau,threads,steps_per_s,cell_mlups,kernel_mlups,ib_fraction,rest_fraction,coupled_over_kernel,"
               "reference_column_s,reference_box_s\n");
   bench(10, 400);
   bench(20, 100);

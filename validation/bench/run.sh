@@ -163,9 +163,10 @@ fi
 # Targets: ib_fraction < 0.10 at N = 20, 40, 60; coupled_over_kernel >= 0.8 at N >= 40.
 step_bench=$bench/biofsi_bench_cilium_step
 if [[ -x $step_bench ]]; then
-  if OMP_NUM_THREADS=2 "$step_bench" > "$out/cilium_step.csv" 2> "$out/cilium_step.log"; then
+  if OMP_NUM_THREADS=1 "$step_bench" > "$out/cilium_step.csv" 2> "$out/cilium_step.log" &&
+     OMP_NUM_THREADS=2 "$step_bench" 2>> "$out/cilium_step.log" | tail -n +2 >> "$out/cilium_step.csv"; then
     echo
-    echo "== coupled cilium step, chapter-4 baseline, 2 threads (targets: ib_fraction < 0.10; coupled_over_kernel >= 0.8 at N >= 40)"
+    echo "== coupled cilium step, chapter-4 baseline, 1 and 2 threads (targets: ib_fraction < 0.10; coupled_over_kernel >= 0.8 at N >= 40)"
     column -t -s, "$out/cilium_step.csv" 2>/dev/null || cat "$out/cilium_step.csv"
   else
     fail "biofsi_bench_cilium_step" cilium_step.log

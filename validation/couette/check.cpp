@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
       const std::string name = boundary::to_string(type) + " " + lbm::to_string(model);
       summary.error_row("L2(u) " + name, err, 0.0, err, 1e-6, clock.seconds());
       // Shear stress sigma_xz = rho nu du/dz is uniform: check it mid-channel.
-      const double nu = (0.9 - 0.5) / 3.0;
+      const double nu = biofsi::lattice::viscosity_of_tau(0.9);
       const double exact = nu * U / (halfway ? H : H - 1.0);
       const double sxz = fluid.deviatoric_stress(0, 0, H / 2)[5] / fluid.moments(0, 0, H / 2).rho;
       summary.error_row("shear stress " + name, sxz, exact, std::abs(sxz / exact - 1), 1e-6);

@@ -64,7 +64,7 @@ Result run_channel(lbm::Collision model, int n_along, int H, double tau, double 
   s.forcing = lbm::Forcing::uniform;
   s.params.tau = tau;
   s.params.mrt_magic = magic;
-  const double nu = (tau - 0.5) / 3.0;
+  const double nu = biofsi::lattice::viscosity_of_tau(tau);
   const double f = 8.0 * nu * u_max / (double(H) * H);
   s.params.force = {f, 0, 0};
   validation::bounce_back_plates(s);

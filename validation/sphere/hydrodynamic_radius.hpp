@@ -51,7 +51,7 @@ struct HydrodynamicRadius {
 inline HydrodynamicRadius measure_hydrodynamic_radius(int R, double retraction, int points, double tau) {
   Stopwatch clock;
   const int L = 4 * R;
-  const double nu = (tau - 0.5) / 3;
+  const double nu = biofsi::lattice::viscosity_of_tau(tau);
   const double u0 = 0.1 * nu / (2 * R);
   flow::FluidSetup s;
   s.extent = {L, L, L};

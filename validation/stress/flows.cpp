@@ -19,7 +19,7 @@ namespace {
 
 const double sound_speed = std::sqrt(lattice::cs2);
 
-double viscosity(double tau) { return (tau - 0.5) / 3.0; }  // eq. 11, lattice units
+double viscosity(double tau) { return biofsi::lattice::viscosity_of_tau(tau); }  // eq. 11, lattice units
 
 flow::FluidSetup base_setup(const SweepPoint& p, lbm::Extent extent) {
   flow::FluidSetup s;

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   validation::Summary summary("zou_he_channel", validation::parse_options(argc, argv));
   const int H = summary.quick() ? 8 : 24, L = 4 * H;
   const double outflow_tolerance = summary.quick() ? 1e-8 : 1e-11;  // steady-state criterion
-  const double tau = 0.8, nu = (tau - 0.5) / 3.0;
+  const double tau = 0.8, nu = biofsi::lattice::viscosity_of_tau(tau);
   {
     validation::Stopwatch clock;
     flow::FluidSetup s;
