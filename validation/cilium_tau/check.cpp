@@ -8,7 +8,8 @@
 //   (b) the cilium's steady equilibrium (cilium/equilibrium.hpp) on the grid study's scene
 //       (h = L/10): the tip deflection delta_eq, N = 20 (quick: 10);
 //   (c) the oscillating 4.2 baseline to its periodic state: max tip deflection, mean
-//       height, tip phase lag, WSS decrease, max basal angle, N = 10 and 15 (quick: 10).
+//       height, tip phase lag, WSS decrease, max basal angle, N = 10 and 15 (quick: 10);
+//       tau = 2 is read from the resolution study's archived run (archived_run.hpp).
 // tau in {1, 2, 4, 8, 16} (quick: 2 and 8 for (a), (b); 2 and 4 for (c)).
 // The table <out>/cilium_tau_table.csv has one row per case, tau and quantity with its
 // change against tau = 2 and the case's wall time. The bound of each quantity is the
@@ -29,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "archived_run.hpp"
 #include "cilium/equilibrium.hpp"
 #include "cilium/study.hpp"
 #include "grid_scene.hpp"
@@ -173,6 +175,14 @@ void equilibrium_part(TauStudy& study, int n) {
 void baseline_part(TauStudy& study, int n, const std::filesystem::path& out, bool quick) {
   const std::string name = "baseline_N" + std::to_string(n);
   for (double tau : study.baseline_taus()) {
+    // tau = 2 is the resolution study's archived run (the same case and run control).
+    const auto archived = biofsi::validation::archived_baseline(n) / "summary.csv";
+    if (tau == kReferenceTau && std::filesystem::exists(archived)) {
+      const auto values = biofsi::validation::read_summary(archived);
+      for (const auto& row : kBaselineRows) study.add(name, tau, row.quantity, values.at(row.quantity), values.at("wall_seconds"));
+      study.add(name, tau, "periods", values.at("periods"), values.at("wall_seconds"));
+      continue;
+    }
     cilium::Resolution r;
     r.cells_per_length = n;
     r.tau = tau;

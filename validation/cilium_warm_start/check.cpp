@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "cilium/study.hpp"
-#include "csv_reader.hpp"
+#include "archived_run.hpp"
 #include "summary.hpp"
 
 namespace {
@@ -32,16 +32,6 @@ using biofsi::validation::Summary;
 constexpr double kPeriodicTolerance = 0.02;  // the quick profile's (reproductions/sweep.sh)
 const char* const kRows[] = {"max_tip_deflection_over_L", "min_tip_deflection_over_L", "mean_height_over_L",
                              "phase_lag_tip_deflection_deg", "wss_decrease_percent", "max_basal_angle_deg"};
-
-std::map<std::string, double> read_summary(const std::filesystem::path& file) {
-  ::io::CSVReader<2, ::io::trim_chars<' '>, ::io::double_quote_escape<',', '"'>> in(file.string());
-  in.read_header(::io::ignore_extra_column, "value", "quantity");
-  std::map<std::string, double> values;
-  double value;
-  std::string quantity;
-  while (in.read_row(value, quantity)) values[quantity] = value;
-  return values;
-}
 
 cilium::StudyResult run(int n, const std::filesystem::path& dir, std::optional<cilium::StudyControl::WarmStart> from) {
   cilium::Resolution r;
@@ -63,9 +53,7 @@ cilium::StudyResult run(int n, const std::filesystem::path& dir, std::optional<c
 }
 
 void compare(Summary& summary, int n, const cilium::StudyResult& warm) {
-  const auto archive = std::filesystem::path("reproductions/chapter4/resolution/runs/quick") /
-                       ("baseline_N" + std::to_string(n)) / "summary.csv";
-  const auto cold = read_summary(archive);
+  const auto cold = biofsi::validation::read_summary(biofsi::validation::archived_baseline(n) / "summary.csv");
   const std::string at = "N=" + std::to_string(n) + " warm vs cold: ";
   for (const char* row : kRows) {
     const double c = cold.at(row), w = warm.values.at(row);

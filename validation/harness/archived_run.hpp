@@ -1,0 +1,31 @@
+#pragma once
+// The archived cold starts of the chapter 4 resolution study (the 4.2 baseline at
+// N = 10, 15, 20, tau = 2, the quick profile's run control; made by
+// `make reproduce-chapter4-resolution`, archived by `make archive-chapter4-resolution`):
+// validation cases compare against them instead of running them again. Paths are relative
+// to the repository root (the working directory of make validate and CTest).
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "csv_reader.hpp"
+
+namespace biofsi::validation {
+
+inline std::filesystem::path archived_baseline(int cells_per_length) {
+  return std::filesystem::path("reproductions/chapter4/resolution/runs/quick") /
+         ("baseline_N" + std::to_string(cells_per_length));
+}
+
+// summary.csv of a cilium run (value,quantity) as a map.
+inline std::map<std::string, double> read_summary(const std::filesystem::path& file) {
+  ::io::CSVReader<2, ::io::trim_chars<' '>, ::io::double_quote_escape<',', '"'>> in(file.string());
+  in.read_header(::io::ignore_extra_column, "value", "quantity");
+  std::map<std::string, double> values;
+  double value;
+  std::string quantity;
+  while (in.read_row(value, quantity)) values[quantity] = value;
+  return values;
+}
+
+}  // namespace biofsi::validation
