@@ -44,8 +44,8 @@ template <class Var, int W>
 [[gnu::always_inline]] inline lbm::Pack<W> cells_force(const Fluid& fluid,
                                                        const lbm::CollisionParams& p,
                                                        std::ptrdiff_t n, int a) {
-  if constexpr (Var::forcing == lbm::Forcing::field)
-    return lbm::load_pack<W>(fluid.force_field(a).data() + n);
+  if constexpr (Var::forcing == lbm::Forcing::field)  // the field plus the uniform part (fluid.hpp)
+    return lbm::load_pack<W>(fluid.force_field(a).data() + n) + lbm::broadcast<W>(p.force[std::size_t(a)]);
   else if constexpr (Var::forcing == lbm::Forcing::uniform)
     return lbm::broadcast<W>(p.force[std::size_t(a)]);
   else
@@ -284,7 +284,8 @@ Vec3 Fluid::force_at(int x, int y, int z) const {
     case lbm::Forcing::uniform: return setup_.params.force;
     case lbm::Forcing::field: {
       const auto n = std::size_t(storage_.index(x, y, z));
-      return {force_[0][n], force_[1][n], force_[2][n]};
+      const auto& g = setup_.params.force;
+      return {force_[0][n] + g[0], force_[1][n] + g[1], force_[2][n] + g[2]};
     }
     default: return {0, 0, 0};
   }

@@ -68,6 +68,9 @@ public:
   // xx yy zz xy yz xz, in lattice units.
   std::array<double, 6> deviatoric_stress(int x, int y, int z) const;
 
+  // The uniform force density (Forcing::uniform), or the uniform part added to the field
+  // (Forcing::field: the force on a cell is force_field + this, so a drive that changes every
+  // step costs nothing per cell, and the field holds only what immersed bodies spread).
   void set_uniform_force(const Vec3& force);
   // Force density field (Forcing::field), indexed by storage().index(x, y, z).
   std::vector<double>& force_field(int axis) { return force_[axis]; }

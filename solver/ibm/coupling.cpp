@@ -1,5 +1,6 @@
 #include "ibm/coupling.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -36,8 +37,8 @@ std::size_t Coupling::add_body(LagrangianPoints points) {
 
 void Coupling::set_background_force(const Eigen::Vector3d& g) {
   if (!g.allFinite()) throw std::invalid_argument("background force must be finite");
-  if (g != background_) field_is_background_ = false;
   background_ = g;
+  fluid_.set_uniform_force({g[0], g[1], g[2]});  // the field's uniform part: no per-cell work
 }
 
 void Coupling::refresh_support(Body& b) {
@@ -79,21 +80,16 @@ void Coupling::compute_forces() {
   for (Body& b : bodies_) direct_force(b.points);
 }
 
+// The field holds only the spread forces (the background is its uniform part, set on the
+// fluid), so after the first reset only the cells the last spread touched need clearing.
 void Coupling::reset_field() {
-  const auto& st = fluid_.storage();
-  if (!field_is_background_) {
-    const auto& e = fluid_.extent();
-    for (int a = 0; a < 3; ++a) {
-      auto& f = fluid_.force_field(a);
-      for (int z = 0; z < e.nz; ++z)
-        for (int y = 0; y < e.ny; ++y)
-          for (int x = 0; x < e.nx; ++x) f[std::size_t(st.index(x, y, z))] = background_[a];
-    }
-    field_is_background_ = true;
+  if (!field_is_clear_) {
+    for (int a = 0; a < 3; ++a) std::fill(fluid_.force_field(a).begin(), fluid_.force_field(a).end(), 0.0);
+    field_is_clear_ = true;
   } else {
     for (int a = 0; a < 3; ++a) {
       auto& f = fluid_.force_field(a);
-      for (const std::ptrdiff_t c : touched_) f[std::size_t(c)] = background_[a];
+      for (const std::ptrdiff_t c : touched_) f[std::size_t(c)] = 0.0;
     }
   }
   touched_.clear();

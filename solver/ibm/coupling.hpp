@@ -8,8 +8,9 @@
 //      the update left (supports are rebuilt only if a point moved),
 //   5. fluid stream-collide with that field (Guo forcing: u = u* + F/2rho, eq. 19).
 // The coupling owns the fluid's force field (Forcing::field): it rewrites it
-// every spread, plus an optional uniform background force on every cell (a
-// scene with immersed bodies cannot also use Forcing::uniform).
+// every spread, and an optional uniform background force goes to the field's
+// uniform part (Fluid::set_uniform_force), so an oscillating drive costs no
+// per-cell work (a scene with immersed bodies cannot also use Forcing::uniform).
 // Lattice units (dx = dt = 1). Per step it visits only the supports: about
 // 64 cells per point for h = 1 (4h per axis), and it does not allocate once
 // the number of points is fixed.
@@ -51,7 +52,7 @@ public:
 
   // Steps 1-2: supports, U*, rho, lambda (recomputed when any point moved), F.
   void compute_forces();
-  // Step 4: force field = background + sum over bodies of the spread forces.
+  // Step 4: force field = sum over bodies of the spread forces (+ the uniform background).
   void spread_forces();
   // Steps 1-5.
   void step(const StructureUpdate& update = {});
@@ -81,7 +82,7 @@ private:
   CouplingOptions options_;
   std::vector<Body> bodies_;
   Eigen::Vector3d background_ = Eigen::Vector3d::Zero();
-  bool field_is_background_ = false;  // false: the whole field must be reset
+  bool field_is_clear_ = false;  // false: the whole field must be zeroed once
   std::vector<std::ptrdiff_t> touched_;  // cells written by the last spread
   std::vector<double> scratch_;          // zero field for lambda
   std::vector<const Support*> lambda_supports_;

@@ -90,7 +90,7 @@ void interpolate_velocity(const flow::Fluid& fluid, const Support& s, Eigen::Mat
     if (mode == lbm::Forcing::none) return lbm::cell_moments<false>(f.data(), nullptr);
     double F[3] = {uniform[0], uniform[1], uniform[2]};
     if (mode == lbm::Forcing::field)
-      for (int a = 0; a < 3; ++a) F[a] = fluid.force_field(a)[std::size_t(n)];
+      for (int a = 0; a < 3; ++a) F[a] += fluid.force_field(a)[std::size_t(n)];  // field + uniform part
     return lbm::cell_moments<true>(f.data(), F);
   });
 }

@@ -94,7 +94,8 @@ struct ReferenceFluid {
     for (long n = 0; n < long(nx) * ny * nz; ++n) {
       Eigen::Vector3d F = Eigen::Vector3d::Zero();
       if (forcing == lbm::Forcing::uniform) F = {p.force[0], p.force[1], p.force[2]};
-      if (forcing == lbm::Forcing::field) F = {force[3 * n], force[3 * n + 1], force[3 * n + 2]};
+      if (forcing == lbm::Forcing::field)  // the field plus the uniform part (flow/fluid.hpp)
+        F = {force[3 * n] + p.force[0], force[3 * n + 1] + p.force[1], force[3 * n + 2] + p.force[2]};
       collide(&post[n * Q], F);
     }
     for (int z = 0; z < nz; ++z)
