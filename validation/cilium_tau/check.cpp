@@ -186,11 +186,7 @@ void baseline_part(TauStudy& study, int n, const std::filesystem::path& out, boo
     cilium::Resolution r;
     r.cells_per_length = n;
     r.tau = tau;
-    cilium::StudyControl control;  // the quick profile's run control (reproductions/sweep.sh)
-    control.min_periods = 3;
-    control.max_periods = 30;
-    control.periodic_tolerance = 0.02;
-    control.fields_per_period = 0;
+    cilium::StudyControl control = biofsi::validation::archived_run_control();  // tau = 2 is an archived run
     control.progress = !quick;
     const auto dir = out / "cilium_tau" / (name + "_tau" + std::to_string(int(tau)));
     std::filesystem::create_directories(dir);

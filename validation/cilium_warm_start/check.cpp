@@ -29,7 +29,7 @@ namespace {
 namespace cilium = biofsi::cilium;
 using biofsi::validation::Summary;
 
-constexpr double kPeriodicTolerance = 0.02;  // the quick profile's (reproductions/sweep.sh)
+const double kPeriodicTolerance = biofsi::validation::archived_run_control().periodic_tolerance;
 const char* const kRows[] = {"max_tip_deflection_over_L", "min_tip_deflection_over_L", "mean_height_over_L",
                              "phase_lag_tip_deflection_deg", "wss_decrease_percent", "max_basal_angle_deg"};
 
@@ -37,12 +37,7 @@ cilium::StudyResult run(int n, const std::filesystem::path& dir, std::optional<c
   cilium::Resolution r;
   r.cells_per_length = n;
   r.tau = 2.0;
-  cilium::StudyControl control;  // the archived runs' run control
-  control.min_periods = 3;
-  control.max_periods = 30;
-  control.periodic_tolerance = kPeriodicTolerance;
-  control.fields_per_period = 0;
-  control.progress = false;
+  cilium::StudyControl control = biofsi::validation::archived_run_control();
   control.warm_start = std::move(from);
   std::filesystem::create_directories(dir);
   const auto result = cilium::run_study(cilium::PhysicalParameters{}, r, control, dir);

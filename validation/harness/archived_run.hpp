@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "cilium/study.hpp"
 #include "csv_reader.hpp"
 
 namespace biofsi::validation {
@@ -15,6 +16,18 @@ namespace biofsi::validation {
 inline std::filesystem::path archived_baseline(int cells_per_length) {
   return std::filesystem::path("reproductions/chapter4/resolution/runs/quick") /
          ("baseline_N" + std::to_string(cells_per_length));
+}
+
+// The run control those runs used: the quick profile's (reproductions/sweep.sh), without
+// VTK fields or a progress line. A run compared with them must use it too.
+inline cilium::StudyControl archived_run_control() {
+  cilium::StudyControl control;
+  control.min_periods = 3;
+  control.max_periods = 30;
+  control.periodic_tolerance = 0.02;
+  control.fields_per_period = 0;
+  control.progress = false;
+  return control;
 }
 
 // summary.csv of a cilium run (value,quantity) as a map.
