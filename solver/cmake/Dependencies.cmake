@@ -21,9 +21,11 @@ find_package(GTest QUIET)
 biofsi_require(GTest_FOUND libgtest-dev "GoogleTest")
 find_path(FCCP_INCLUDE_DIR libfccp/csv.h)
 biofsi_require(FCCP_INCLUDE_DIR libfccp-dev "fast-cpp-csv-parser")
+find_package(fmt 9 QUIET)
+biofsi_require(fmt_FOUND libfmt-dev "fmt")
 find_package(Threads REQUIRED)
 
 add_library(biofsi_deps INTERFACE)
 target_link_libraries(biofsi_deps INTERFACE Eigen3::Eigen GSL::gsl Boost::program_options
-                                            OpenMP::OpenMP_CXX Threads::Threads)
+                                            OpenMP::OpenMP_CXX fmt::fmt Threads::Threads)
 target_include_directories(biofsi_deps SYSTEM INTERFACE ${FCCP_INCLUDE_DIR} ${BOOST_MATH_INCLUDE})
