@@ -1,5 +1,6 @@
 # The library: one target per concept folder, so each builds and is tested
-# on its own. A folder with only headers becomes an INTERFACE target.
+# on its own. A folder with only headers becomes an INTERFACE target. Each DEPENDS list is
+# exactly the folders the area's files include (tests/architecture checks it).
 function(biofsi_area name)
   cmake_parse_arguments(A "" "" "DEPENDS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -16,20 +17,22 @@ endfunction()
 
 biofsi_area(core)
 biofsi_area(lattice)
-biofsi_area(units)
-biofsi_area(io)
-biofsi_area(lbm DEPENDS biofsi_lattice)
-biofsi_area(boundary DEPENDS biofsi_lbm)
-biofsi_area(flow DEPENDS biofsi_boundary biofsi_units)
-biofsi_area(analysis DEPENDS biofsi_flow)
+biofsi_area(io DEPENDS biofsi_core)
+biofsi_area(units DEPENDS biofsi_lattice)
+biofsi_area(lbm DEPENDS biofsi_core biofsi_lattice)
+biofsi_area(boundary DEPENDS biofsi_core biofsi_lattice biofsi_lbm)
+biofsi_area(flow DEPENDS biofsi_boundary biofsi_core biofsi_lattice biofsi_lbm)
+biofsi_area(analysis DEPENDS biofsi_boundary biofsi_flow)
 biofsi_area(structure DEPENDS biofsi_core)
-biofsi_area(ibm DEPENDS biofsi_flow biofsi_structure)
-biofsi_area(cilium DEPENDS biofsi_ibm biofsi_analysis biofsi_io)
+biofsi_area(ibm DEPENDS biofsi_flow biofsi_lbm biofsi_structure)
+biofsi_area(cilium DEPENDS biofsi_analysis biofsi_core biofsi_flow biofsi_ibm biofsi_io biofsi_lattice
+                           biofsi_lbm biofsi_structure biofsi_units)
+# The chapter-6 leaves: dpd, membrane and adhesion know nothing of each other; ctc couples them.
 biofsi_area(geometry DEPENDS biofsi_core)
-biofsi_area(dpd DEPENDS biofsi_geometry)
-biofsi_area(membrane DEPENDS biofsi_dpd)
-biofsi_area(adhesion DEPENDS biofsi_membrane)
-biofsi_area(ctc DEPENDS biofsi_core biofsi_adhesion biofsi_geometry biofsi_io)
+biofsi_area(dpd DEPENDS biofsi_core)
+biofsi_area(membrane)
+biofsi_area(adhesion DEPENDS biofsi_core)
+biofsi_area(ctc DEPENDS biofsi_adhesion biofsi_core biofsi_dpd biofsi_geometry biofsi_io biofsi_membrane)
 
 # The command line program: biofsi run|describe SCENE.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
@@ -42,6 +45,7 @@ if(app_sources)
     BYPRODUCTS ${revision_source} COMMENT "git revision")
   add_executable(biofsi ${app_sources} ${revision_source})
   add_dependencies(biofsi biofsi_git_revision)
-  target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_io biofsi_units biofsi_ibm biofsi_cilium biofsi_ctc)
+  target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_boundary biofsi_cilium biofsi_core biofsi_ctc biofsi_dpd
+                                     biofsi_flow biofsi_io biofsi_lbm biofsi_units)
   target_compile_definitions(biofsi PRIVATE BIOFSI_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 endif()

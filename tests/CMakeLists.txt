@@ -25,3 +25,12 @@ if(BIOFSI_SYSTEM_PYTHON)
     set_tests_properties(paper_figures.${name} PROPERTIES LABELS unit TIMEOUT 120)
   endforeach()
 endif()
+
+# The library's CMake dependencies equal its includes, without cycles (tests/architecture).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME architecture.dependencies
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_dependencies.py
+                   ${PROJECT_SOURCE_DIR}/solver)
+  set_tests_properties(architecture.dependencies PROPERTIES LABELS unit TIMEOUT 60)
+endif()

@@ -34,26 +34,26 @@ void reject_unused(const io::Scene& scene, const std::string& key, bool used, co
 }
 
 void check_fluid_keys_in_use(const io::Scene& scene) {
-  const bool power_law = scene.choice("fluid.viscosity") == "power_law";
+  const bool power_law = scene.choice_of<lbm::Viscosity>("fluid.viscosity") == lbm::Viscosity::power_law;
   for (const char* key : {"fluid.power_law_m", "fluid.power_law_n", "fluid.tau_min", "fluid.tau_max"})
     reject_unused(scene, key, power_law, "fluid.viscosity = newtonian");
-  reject_unused(scene, "fluid.mrt_magic", scene.choice("fluid.collision") == "mrt", "fluid.collision = bgk");
+  reject_unused(scene, "fluid.mrt_magic", scene.choice_of<lbm::Collision>("fluid.collision") == lbm::Collision::mrt,
+                "fluid.collision = bgk");
 }
 
 void check_forcing_keys_in_use(const io::Scene& scene) {
-  const std::string type = scene.choice("forcing.type");
-  reject_unused(scene, "forcing.force", type != "none", "forcing.type = none");
+  const ForcingType type = scene.choice_of<ForcingType>("forcing.type");
+  reject_unused(scene, "forcing.force", type != ForcingType::none, "forcing.type = none");
   for (const char* key : {"forcing.amplitude", "forcing.period"})
-    reject_unused(scene, key, type == "oscillating", "forcing.type = " + type);
+    reject_unused(scene, key, type == ForcingType::oscillating, "forcing.type = " + core::to_string(type));
 }
 
 void check_face_keys_in_use(const io::Scene& scene) {
   for (const Face face : boundary::all_faces) {
-    const std::string type = scene.choice(face_key(face, "type"));
-    const Type t = boundary::type_from_string(type);
-    const std::string because = face_key(face, "type") + " = " + type;
-    reject_unused(scene, face_key(face, "velocity"), face_uses_velocity(t), because);
-    reject_unused(scene, face_key(face, "density"), face_uses_density(t), because);
+    const Type t = scene.choice_of<Type>(face_key(face, "type"));
+    const std::string because = face_key(face, "type") + " = " + boundary::to_string(t);
+    reject_unused(scene, face_key(face, "velocity"), boundary::reads_velocity(t), because);
+    reject_unused(scene, face_key(face, "density"), boundary::reads_density(t), because);
     reject_unused(scene, face_key(face, "convective_velocity"), t == Type::outflow_convective, because);
   }
 }
@@ -140,7 +140,7 @@ void check_speed(const io::Scene& scene, const std::string& key, const std::arra
 void check_prescribed_speeds(const io::Scene& scene, const FluidCase& c) {
   check_speed(scene, "initial.velocity", c.initial_velocity);
   for (const Face face : boundary::all_faces)
-    if (face_uses_velocity(c.setup.faces[int(face)].type))
+    if (boundary::reads_velocity(c.setup.faces[int(face)].type))
       check_speed(scene, face_key(face, "velocity"), c.setup.faces[int(face)].velocity);
 }
 
@@ -163,12 +163,6 @@ void check_wall_shear(const io::Scene& scene, const FluidCase& c) {
 }
 
 }  // namespace
-
-bool face_uses_velocity(Type t) {
-  return t == Type::bounce_back || t == Type::neem_velocity || t == Type::zou_he_velocity;
-}
-
-bool face_uses_density(Type t) { return t == Type::bounce_back || t == Type::zou_he_pressure; }
 
 bool units_given(const io::Scene& scene) {
   for (const char* key : unit_keys)

@@ -9,9 +9,6 @@
 namespace biofsi::app {
 
 // Which face conditions read which of their keys.
-bool face_uses_velocity(boundary::Type t);  // moving bounce-back wall, velocity inlets
-bool face_uses_density(boundary::Type t);   // moving bounce-back wall (rho_w), pressure outlet
-
 // True when the [units] section is given (check_keys_in_use made sure it is
 // all four keys or none).
 bool units_given(const io::Scene& scene);

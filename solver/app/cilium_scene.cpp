@@ -22,13 +22,13 @@ io::SceneSchema make_schema() {
       .real("geometry.spacing_y_ratio", 0.8, "", "W_d* = W_d / L, spacing across the flow (eq. 101)", Range::positive())
       .real("fluid.viscosity", 1.2e-6, "m^2/s", "kinematic viscosity nu (Table 4.1)", Range::positive())
       .real("fluid.density", 1000.0, "kg/m^3", "fluid density (Table 4.1)", Range::positive())
-      .choice("fluid.collision", "mrt", {"bgk", "mrt"}, "collision operator")
+      .choice_of("fluid.collision", cilium::Resolution{}.collision, "collision operator")
       .flag("fluid.mrt_magic", true, "MRT with Lambda = 3/16: the half-way wall exact at any tau")
       .real("fluid.tau", cilium::Resolution{}.tau, "dt", "relaxation time; sets dt through eq. 11",
             Range::greater_than(0.5))
       .real("cilium.diameter", 0.2e-6, "m", "cilium diameter d; h = max(d/2, dx) (eq. 74)", Range::positive())
       .real("cilium.density", 1110.0, "kg/m^3", "cilium density rho_c (Table 4.1)", Range::positive())
-      .choice("cilium.linear_density", "excess", {"excess", "printed", "total"},
+      .choice_of("cilium.linear_density", cilium::PhysicalParameters{}.linear_density,
               "rho_d of eq. 50: (rho_c - rho) pi d^2/4, Table 4.1's 8.72e-12 kg/m, or rho_c pi d^2/4 "
               "(INTERPRETATIONS.md: Cilium: linear density)")
       .real("cilium.bending", 1.5e-23, "N m^2", "bending rigidity K_b (Table 4.1)", Range::positive())
@@ -37,10 +37,10 @@ io::SceneSchema make_schema() {
       .real("cilium.spring_k", 4.6e-12, "N/rad", "basal spring k (Resnick; unit per cilium.spring_units)",
             Range::at_least(0))
       .real("cilium.spring_alpha", -1e-10, "N/rad^2", "basal spring alpha (Resnick)")
-      .choice("cilium.spring_units", "force_at_length", {"force_at_length", "moment_per_radian"},
+      .choice_of("cilium.spring_units", cilium::PhysicalParameters{}.spring_units,
               "M = L (k theta + alpha theta|theta|), or M = k theta + ... with k in N m/rad "
               "(INTERPRETATIONS.md: Cilium: basal spring units)")
-      .choice("cilium.spring_quadratic", "stiffening", {"as_printed", "stiffening", "none"},
+      .choice_of("cilium.spring_quadratic", cilium::PhysicalParameters{}.spring_quadratic,
               "the alpha term: as printed (softening for alpha < 0), |alpha| (stiffening), or none")
       .integer("resolution.cells_per_length", cilium::Resolution{}.cells_per_length, "cells", "N = L / dx; ds = dx; W_d and H_d must be whole cells",
                Range::between(4, 400))
@@ -77,18 +77,17 @@ CiliumCase build_cilium_case(const io::Scene& s) {
   p.fluid_density = s.real("fluid.density");
   p.cilium_diameter = s.real("cilium.diameter");
   p.cilium_density = s.real("cilium.density");
-  p.linear_density = cilium::linear_density_from_string(s.choice("cilium.linear_density"));
+  p.linear_density = s.choice_of<cilium::LinearDensity>("cilium.linear_density");
   p.bending = s.real("cilium.bending");
   p.stretching = s.real("cilium.stretching");
   p.spring_k = s.real("cilium.spring_k");
   p.spring_alpha = s.real("cilium.spring_alpha");
-  p.spring_units = s.choice("cilium.spring_units") == "force_at_length" ? structure::SpringUnits::ForceAtLength
-                                                                        : structure::SpringUnits::MomentPerRadian;
-  p.spring_quadratic = cilium::spring_quadratic_from_string(s.choice("cilium.spring_quadratic"));
+  p.spring_units = s.choice_of<structure::SpringUnits>("cilium.spring_units");
+  p.spring_quadratic = s.choice_of<cilium::SpringQuadratic>("cilium.spring_quadratic");
   auto& r = c.resolution;
   r.cells_per_length = int(s.integer("resolution.cells_per_length"));
   r.tau = s.real("fluid.tau");
-  r.collision = s.choice("fluid.collision") == "mrt" ? lbm::Collision::mrt : lbm::Collision::bgk;
+  r.collision = s.choice_of<lbm::Collision>("fluid.collision");
   r.mrt_magic = s.flag("fluid.mrt_magic");
   auto& k = c.control;
   k.min_periods = int(s.integer("run.min_periods"));

@@ -11,7 +11,7 @@ using io::Range;
 io::SceneSchema make_schema() {
   io::SceneSchema s;
   s.text("name", "ctc", "scene name (the results folder is named after the file)")
-      .choice("vessel.kind", "curved", {"curved", "straight"},
+      .choice_of("vessel.kind", ctc::CtcParameters{}.vessel,
               "the curved vessel of Fig. 6.1 (our centreline, solver/geometry/vessel.hpp) or the straight control of "
               "equal centreline length")
       .real("vessel.diameter", 14.0, "um", "D (Table 6.1)", Range::positive())
@@ -94,7 +94,7 @@ const io::SceneSchema& ctc_scene_schema() {
 
 ctc::CtcParameters build_ctc_case(const io::Scene& s) {
   ctc::CtcParameters p;
-  p.vessel = ctc::vessel_kind_from_string(s.choice("vessel.kind"));
+  p.vessel = s.choice_of<ctc::VesselKind>("vessel.kind");
   p.layout.diameter = s.real("vessel.diameter");
   p.layout.outer_bend_radius = s.real("vessel.outer_bend_radius");
   p.layout.middle_bend_radius = s.real("vessel.middle_bend_radius");

@@ -127,7 +127,7 @@ void add_numbers(Table& t, const io::Scene& scene, const FluidCase& c) {
   t.add("Ma = u0 / c_s", g(mach) + (mach > 0.1 ? " (above 0.1: compressibility error ~ Ma^2)" : ""));
   double prescribed = std::hypot(c.initial_velocity[0], c.initial_velocity[1], c.initial_velocity[2]);
   for (const auto& fc : c.setup.faces)
-    if (face_uses_velocity(fc.type)) prescribed = std::max(prescribed, std::hypot(fc.velocity[0], fc.velocity[1], fc.velocity[2]));
+    if (boundary::reads_velocity(fc.type)) prescribed = std::max(prescribed, std::hypot(fc.velocity[0], fc.velocity[1], fc.velocity[2]));
   t.add("Ma of prescribed speeds", g(prescribed * std::sqrt(3.0)) + " (initial and boundary; allowed <= " +
                                        g(max_prescribed_mach) + ")");
   const double viscous_time = D * D / nu;

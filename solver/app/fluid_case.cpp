@@ -25,8 +25,7 @@ double density_or_reference(const io::Scene& scene, const std::string& key) {
 
 ForcingSchedule read_forcing(const io::Scene& scene) {
   ForcingSchedule f;
-  const std::string type = scene.choice("forcing.type");
-  f.type = type == "none" ? ForcingType::none : type == "uniform" ? ForcingType::uniform : ForcingType::oscillating;
+  f.type = scene.choice_of<ForcingType>("forcing.type");
   if (f.type == ForcingType::none) return f;
   f.force = vec(scene.vector3("forcing.force"));
   if (f.type == ForcingType::oscillating) {
@@ -40,7 +39,7 @@ boundary::FaceConditions read_faces(const io::Scene& scene) {
   boundary::FaceConditions faces{};
   for (const Face face : boundary::all_faces) {
     auto& fc = faces[int(face)];
-    fc.type = boundary::type_from_string(scene.choice(face_key(face, "type")));
+    fc.type = scene.choice_of<boundary::Type>(face_key(face, "type"));
     fc.velocity = scene.vector3(face_key(face, "velocity"));
     fc.density = density_or_reference(scene, face_key(face, "density"));
     fc.convective_velocity = scene.real(face_key(face, "convective_velocity"));
@@ -60,9 +59,8 @@ lbm::CollisionParams read_collision_params(const io::Scene& scene) {
 flow::FluidSetup read_setup(const io::Scene& scene, const ForcingSchedule& forcing) {
   flow::FluidSetup s;
   s.extent = {int(scene.integer("domain.nx")), int(scene.integer("domain.ny")), int(scene.integer("domain.nz"))};
-  s.collision = scene.choice("fluid.collision") == "bgk" ? lbm::Collision::bgk : lbm::Collision::mrt;
-  s.viscosity = scene.choice("fluid.viscosity") == "newtonian" ? lbm::Viscosity::newtonian
-                                                               : lbm::Viscosity::power_law;
+  s.collision = scene.choice_of<lbm::Collision>("fluid.collision");
+  s.viscosity = scene.choice_of<lbm::Viscosity>("fluid.viscosity");
   // Oscillating is a uniform force updated before every step; without a
   // force the kernel without force code runs.
   s.forcing = forcing.type == ForcingType::none ? lbm::Forcing::none : lbm::Forcing::uniform;
@@ -97,7 +95,7 @@ OutputPlan read_output(const io::Scene& scene) {
 double largest_prescribed_speed(const FluidCase& c) {
   double u = norm(c.initial_velocity);
   for (const Face face : boundary::all_faces)
-    if (face_uses_velocity(c.setup.faces[int(face)].type)) u = std::max(u, norm(vec(c.setup.faces[int(face)].velocity)));
+    if (boundary::reads_velocity(c.setup.faces[int(face)].type)) u = std::max(u, norm(vec(c.setup.faces[int(face)].velocity)));
   return u;
 }
 

@@ -12,12 +12,16 @@
 #include "flow/fluid.hpp"
 #include "io/scene.hpp"
 #include "units/lattice_units.hpp"
+#include "core/enum_names.hpp"
 
 namespace biofsi::app {
 
 using Cell = std::array<int, 3>;
 
 enum class ForcingType { none, uniform, oscillating };
+constexpr std::array<core::Named<ForcingType>, 3> enum_table(ForcingType) {
+  return {{{ForcingType::none, "none"}, {ForcingType::uniform, "uniform"}, {ForcingType::oscillating, "oscillating"}}};
+}
 
 // F(t) = force + amplitude sin(2 pi t / period) (eq. 102 drive); uniform has
 // amplitude 0, none has no force at all.

@@ -5,6 +5,9 @@
 // are checked where the scene is turned into a run (fluid_case.cpp).
 #include "app/fluid_scene.hpp"
 
+#include "app/fluid_case.hpp"
+#include "lbm/model.hpp"
+
 #include <vector>
 
 namespace biofsi::app {
@@ -12,15 +15,6 @@ namespace {
 
 using boundary::Type;
 using io::Range;
-
-std::vector<std::string> boundary_type_names() {
-  constexpr std::array types = {Type::periodic,        Type::bounce_back,        Type::symmetry,
-                                Type::neem_velocity,   Type::zou_he_velocity,    Type::zou_he_pressure,
-                                Type::outflow_neumann, Type::outflow_convective, Type::outflow_extrapolation};
-  std::vector<std::string> names;
-  for (const Type t : types) names.push_back(boundary::to_string(t));
-  return names;
-}
 
 void declare_domain(io::SceneSchema& s) {
   // The upper bound keeps every index an int; memory is checked separately.
@@ -31,11 +25,11 @@ void declare_domain(io::SceneSchema& s) {
 }
 
 void declare_fluid(io::SceneSchema& s) {
-  s.choice("fluid.collision", "bgk", {"bgk", "mrt"}, "collision operator: BGK (eq. 8-9) or MRT (eq. 20-24)")
+  s.choice_of("fluid.collision", lbm::Collision::bgk, "collision operator: BGK (eq. 8-9) or MRT (eq. 20-24)")
       .real("fluid.tau", 1.0, "dt",
             "relaxation time, nu = (tau - 1/2)/3 (eq. 11); with power_law it only sets dt for [units]",
             Range::greater_than(0.5))
-      .choice("fluid.viscosity", "newtonian", {"newtonian", "power_law"},
+      .choice_of("fluid.viscosity", lbm::Viscosity::newtonian,
               "viscosity model: constant, or nu = m gammadot^(n-1) (eq. 108)")
       .real("fluid.power_law_m", 1.0 / 6.0, "dx^2 dt^(n-2)", "power-law consistency index m (eq. 108)",
             Range::positive())
@@ -49,7 +43,7 @@ void declare_fluid(io::SceneSchema& s) {
 }
 
 void declare_forcing(io::SceneSchema& s) {
-  s.choice("forcing.type", "none", {"none", "uniform", "oscillating"},
+  s.choice_of("forcing.type", ForcingType::none,
            "body force: none, constant, or F(t) = force + amplitude sin(2 pi t / period) (eq. 102)")
       .vector3("forcing.force", std::array<double, 3>{0, 0, 0}, "force density",
                "constant part of the body force density")
@@ -59,9 +53,8 @@ void declare_forcing(io::SceneSchema& s) {
 }
 
 void declare_boundaries(io::SceneSchema& s) {
-  const auto types = boundary_type_names();
   for (const boundary::Face face : boundary::all_faces) {
-    s.choice(face_key(face, "type"), "periodic", types, "condition on the " + boundary::to_string(face) + " face")
+    s.choice_of(face_key(face, "type"), Type::periodic, "condition on the " + boundary::to_string(face) + " face")
         .vector3(face_key(face, "velocity"), std::array<double, 3>{0, 0, 0}, "dx/dt",
                  "wall velocity (bounce_back: moving wall, eq. 28) or inlet velocity (neem, zou_he)")
         .real(face_key(face, "density"), 0.0, "rho_0",

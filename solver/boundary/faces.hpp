@@ -9,6 +9,9 @@
 // Neumann (eq. 40), convective (eq. 44) and extrapolation (eq. 45).
 #include <array>
 #include <string>
+#include <string_view>
+
+#include "core/enum_names.hpp"
 
 namespace biofsi::boundary {
 
@@ -17,7 +20,10 @@ inline constexpr std::array<Face, 6> all_faces = {Face::xmin, Face::xmax, Face::
                                                   Face::ymax, Face::zmin, Face::zmax};
 inline int axis_of(Face f) { return int(f) / 2; }
 inline bool is_max(Face f) { return int(f) % 2 == 1; }
-std::string to_string(Face f);
+constexpr std::array<core::Named<Face>, 6> enum_table(Face) {
+  return {{{Face::xmin, "xmin"}, {Face::xmax, "xmax"}, {Face::ymin, "ymin"},
+           {Face::ymax, "ymax"}, {Face::zmin, "zmin"}, {Face::zmax, "zmax"}}};
+}
 
 enum class Type {
   periodic,
@@ -30,12 +36,33 @@ enum class Type {
   outflow_convective,
   outflow_extrapolation,
 };
-std::string to_string(Type t);
-Type type_from_string(const std::string& s);  // throws std::invalid_argument
 
-inline bool is_link_type(Type t) {
-  return t == Type::periodic || t == Type::bounce_back || t == Type::symmetry;
+// A condition's row: its scene name, whether the copy lists handle it (link) or an on-node
+// rebuild does (boundary/on_node.cpp rebuild_site), and which face keys it reads (a face
+// key the condition does not read is an error in the scene, app/case_checks.cpp).
+struct TypeRow {
+  Type value;
+  std::string_view name;
+  bool link;
+  bool reads_velocity;  // boundary.<face>.velocity: moving wall, velocity inlets
+  bool reads_density;   // boundary.<face>.density: moving wall (rho_w), pressure outlet
+};
+constexpr std::array<TypeRow, 9> enum_table(Type) {
+  return {{{Type::periodic, "periodic", true, false, false},
+           {Type::bounce_back, "bounce_back", true, true, true},
+           {Type::symmetry, "symmetry", true, false, false},
+           {Type::neem_velocity, "neem_velocity", false, true, false},
+           {Type::zou_he_velocity, "zou_he_velocity", false, true, false},
+           {Type::zou_he_pressure, "zou_he_pressure", false, false, true},
+           {Type::outflow_neumann, "outflow_neumann", false, false, false},
+           {Type::outflow_convective, "outflow_convective", false, false, false},
+           {Type::outflow_extrapolation, "outflow_extrapolation", false, false, false}}};
 }
+using core::to_string;
+
+inline bool is_link_type(Type t) { return core::row_of(t).link; }
+inline bool reads_velocity(Type t) { return core::row_of(t).reads_velocity; }
+inline bool reads_density(Type t) { return core::row_of(t).reads_density; }
 
 struct FaceCondition {
   Type type = Type::periodic;

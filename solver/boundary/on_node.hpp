@@ -4,6 +4,7 @@
 // collides. Pure functions of the node's populations, so they are tested
 // alone: each must reproduce the prescribed density and velocity exactly.
 #include <array>
+#include <cstddef>
 
 #include "boundary/faces.hpp"
 #include "lattice/equilibrium.hpp"
@@ -34,5 +35,23 @@ void outflow_extrapolation(Populations& f, Face face, const Populations& inner1,
                            const Populations& inner2);
 void outflow_convective(Populations& f, Face face, const Populations& previous,
                         const Populations& inner1, double alpha);
+
+// One boundary node of an on-node face: its cell and first and second nodes inward (storage
+// indices), what its face prescribes, and the history the convective outflow keeps (saved in
+// checkpoints, flow/checkpoint.cpp).
+struct OnNodeSite {
+  std::ptrdiff_t cell, inner1, inner2;
+  Face face;
+  Type type;
+  Vec3 velocity;
+  double density;
+  double convective_velocity;  // U of eq. 44; < 0: the inner node's normal speed
+  Populations previous;        // convective outflow: last step's rebuilt populations
+  bool has_previous;
+};
+
+// The dispatch from a site's condition to its rebuild: f (the node's populations after
+// streaming) gets its unknowns from the site's prescribed values and the inner nodes.
+void rebuild_site(Populations& f, OnNodeSite& site, const Populations& inner1, const Populations& inner2);
 
 }  // namespace biofsi::boundary

@@ -26,38 +26,6 @@ int cells(double metres, double dx, const char* name) {
 }
 }  // namespace
 
-LinearDensity linear_density_from_string(const std::string& s) {
-  if (s == "excess") return LinearDensity::excess;
-  if (s == "printed") return LinearDensity::printed;
-  if (s == "total") return LinearDensity::total;
-  throw std::invalid_argument("linear density '" + s + "': allowed excess, printed, total");
-}
-
-std::string to_string(LinearDensity d) {
-  switch (d) {
-    case LinearDensity::excess: return "excess";
-    case LinearDensity::printed: return "printed";
-    case LinearDensity::total: return "total";
-  }
-  return "?";
-}
-
-SpringQuadratic spring_quadratic_from_string(const std::string& s) {
-  if (s == "as_printed") return SpringQuadratic::as_printed;
-  if (s == "stiffening") return SpringQuadratic::stiffening;
-  if (s == "none") return SpringQuadratic::none;
-  throw std::invalid_argument("spring quadratic term '" + s + "': allowed as_printed, stiffening, none");
-}
-
-std::string to_string(SpringQuadratic q) {
-  switch (q) {
-    case SpringQuadratic::as_printed: return "as_printed";
-    case SpringQuadratic::stiffening: return "stiffening";
-    case SpringQuadratic::none: return "none";
-  }
-  return "?";
-}
-
 double PhysicalParameters::effective_alpha() const {
   switch (spring_quadratic) {
     case SpringQuadratic::as_printed: return spring_alpha;

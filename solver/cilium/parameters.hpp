@@ -34,6 +34,7 @@
 #include "lbm/model.hpp"
 #include "structure/filament.hpp"
 #include "units/lattice_units.hpp"
+#include "core/enum_names.hpp"
 
 namespace biofsi::cilium {
 
@@ -42,10 +43,15 @@ enum class LinearDensity { excess, printed, total };
 // as printed (alpha = -1e-10 < 0: the moment peaks at 1.3 deg and turns over at 2.6 deg,
 // basal_spring.hpp), stiffening (alpha -> +|alpha|), or none (alpha = 0, linear).
 enum class SpringQuadratic { as_printed, stiffening, none };
-SpringQuadratic spring_quadratic_from_string(const std::string& s);  // throws
-std::string to_string(SpringQuadratic q);
-LinearDensity linear_density_from_string(const std::string& s);  // throws
-std::string to_string(LinearDensity d);
+constexpr std::array<core::Named<LinearDensity>, 3> enum_table(LinearDensity) {
+  return {{{LinearDensity::excess, "excess"}, {LinearDensity::printed, "printed"}, {LinearDensity::total, "total"}}};
+}
+constexpr std::array<core::Named<SpringQuadratic>, 3> enum_table(SpringQuadratic) {
+  return {{{SpringQuadratic::as_printed, "as_printed"},
+           {SpringQuadratic::stiffening, "stiffening"},
+           {SpringQuadratic::none, "none"}}};
+}
+using core::to_string;
 
 struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of 4.2
   double plate_distance = 24e-6;  // D [m]

@@ -15,13 +15,6 @@ void require(bool ok, std::string_view name, double value, std::string_view rang
 }
 }  // namespace
 
-VesselKind vessel_kind_from_string(const std::string& s) {
-  if (s == "curved") return VesselKind::curved;
-  if (s == "straight") return VesselKind::straight;
-  throw std::invalid_argument("ctc: vessel kind '" + s + "': allowed curved, straight");
-}
-
-std::string to_string(VesselKind k) { return k == VesselKind::curved ? "curved" : "straight"; }
 
 CtcParameters small_straight_case() {
   CtcParameters p;

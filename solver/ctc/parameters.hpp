@@ -45,6 +45,7 @@
 #include "adhesion/parameters.hpp"
 #include "geometry/vessel.hpp"
 #include "membrane/parameters.hpp"
+#include "core/enum_names.hpp"
 
 namespace biofsi::ctc {
 
@@ -119,7 +120,9 @@ CtcParameters small_straight_case();
 // receptor placement (adhesion::receptor_sites) needs it <= 1, i.e. a fine enough mesh.
 double receptors_per_vertex(const CellParameters& cell, double receptor_density);
 
-VesselKind vessel_kind_from_string(const std::string& s);  // throws std::invalid_argument
-std::string to_string(VesselKind k);
+constexpr std::array<core::Named<VesselKind>, 2> enum_table(VesselKind) {
+  return {{{VesselKind::curved, "curved"}, {VesselKind::straight, "straight"}}};
+}
+using core::to_string;
 
 }  // namespace biofsi::ctc

@@ -8,7 +8,7 @@
 
 #include "adhesion/sites.hpp"
 #include "dpd/initial_state.hpp"
-#include "membrane/dpd_coupling.hpp"
+#include "ctc/dpd_coupling.hpp"
 #include "membrane/geometry.hpp"
 #include "membrane/icosphere.hpp"
 
@@ -65,7 +65,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
       surface_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter), 1.0) {
   p_.validate();
   const geometry::VesselLayout layout = shifted_layout(p_, origin_);
-  wall_ = std::make_shared<dpd::VesselWall>(p_.vessel == VesselKind::curved ? geometry::curved_vessel(layout)
+  wall_ = std::make_shared<VesselWall>(p_.vessel == VesselKind::curved ? geometry::curved_vessel(layout)
                                                                             : geometry::straight_vessel(layout));
   const Eigen::AlignedBox3d bounds = vessel().bounding_box();
   const double pad = wall_layer + box_margin;
@@ -93,7 +93,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (particles.type[i] == plasma && surface_.inside(centre + box.minimum_image(particles.position(i) - centre)))
       particles.type[i] = cytoplasm;
-  vertex_ids_ = membrane::add_vertex_particles(particles, mesh.vertices(), vertex);
+  vertex_ids_ = add_vertex_particles(particles, mesh.vertices(), vertex);
   membrane_ = std::make_unique<membrane::Membrane>(mesh, p_.cell.membrane);
   anchor_ = mesh.vertices().col(0);
 
@@ -112,7 +112,7 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   sim_->set_reflecting_boundary(wall_);
   sim_->set_specular_types({vertex});
   const double per_particle = p_.fluid.force_density / p_.fluid.number_density;
-  std::shared_ptr<const dpd::VesselWall> wall = wall_;
+  std::shared_ptr<const VesselWall> wall = wall_;
   sim_->set_body_force_field([wall, per_particle](const Vec3& x) {
     return Vec3(per_particle * wall->vessel().flow_direction(x));
   });

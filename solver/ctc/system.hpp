@@ -14,7 +14,7 @@
 #include "ctc/membrane_surface.hpp"
 #include "ctc/parameters.hpp"
 #include "dpd/simulation.hpp"
-#include "dpd/vessel_wall.hpp"
+#include "ctc/vessel_wall.hpp"
 #include "membrane/membrane.hpp"
 
 namespace biofsi::ctc {
@@ -95,7 +95,7 @@ private:
 
   CtcParameters p_;
   Vec3 origin_;  // O in box coordinates
-  std::shared_ptr<const dpd::VesselWall> wall_;
+  std::shared_ptr<const VesselWall> wall_;
   std::unique_ptr<dpd::Simulation> sim_;
   std::unique_ptr<membrane::Membrane> membrane_;
   std::vector<std::uint32_t> vertex_ids_;

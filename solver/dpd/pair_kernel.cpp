@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dpd/pair_random.hpp"
+#include "core/pair_random.hpp"
 #include "dpd/parallel.hpp"
 
 namespace biofsi::dpd {
@@ -73,7 +73,7 @@ void add_near_forces(std::size_t i, const NearPairs& near, const PairLoopInput& 
       const std::uint32_t j = near.j[k0 + l];
       const PairCoefficients& c = row[in.type[j]];
       dvx[l] = vxi - in.vx[j], dvy[l] = vyi - in.vy[j], dvz[l] = vzi - in.vz[j];
-      random[l] = pair_random(idi, in.id[j], in.key);
+      random[l] = core::pair_random(idi, in.id[j], in.key);
       a[l] = c.a, gamma[l] = c.gamma, sigma[l] = c.sigma_over_sqrt_dt;
     }
     const auto dx = Eigen::Map<const ForceLanes>(near.dx + k0);

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "dpd/pair_kernel.hpp"
-#include "dpd/pair_random.hpp"
+#include "core/pair_random.hpp"
 #include "dpd/parallel.hpp"
 #include "dpd/permutation.hpp"
 #include "dpd/walls.hpp"
@@ -327,7 +327,7 @@ void Simulation::pair_forces() {
                          box_.length.x(), box_.length.y(), box_.length.z(),
                          box_.inverse_period(0), box_.inverse_period(1), box_.inverse_period(2),
                          params_.cutoff, 1.0 / params_.cutoff,
-                         step_key(params_.seed, static_cast<std::uint64_t>(step_))};
+                         core::step_key(params_.seed, static_cast<std::uint64_t>(step_))};
   pair_force_loop(in, list_, params_.weight_exponent, p_.fx.data(), p_.fy.data(), p_.fz.data());
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "boundary/on_node.hpp"
+#include "core/enum_names.hpp"
 
 namespace biofsi::flow {
 
@@ -118,33 +119,7 @@ void rebuild_sites(Fluid& fluid, std::vector<Fluid::OnNodeSite>& sites, int pari
   auto& st = fluid.storage();
   for (auto& site : sites) {
     Populations f = gather(st, site.cell, parity);
-    switch (site.type) {
-      case Type::zou_he_velocity: boundary::zou_he_velocity(f, site.face, site.velocity); break;
-      case Type::zou_he_pressure: boundary::zou_he_pressure(f, site.face, site.density); break;
-      case Type::neem_velocity:
-        boundary::neem_velocity(f, gather(st, site.inner1, parity), site.velocity);
-        break;
-      case Type::outflow_neumann:
-        boundary::outflow_neumann(f, site.face, gather(st, site.inner1, parity));
-        break;
-      case Type::outflow_extrapolation:
-        boundary::outflow_extrapolation(f, site.face, gather(st, site.inner1, parity),
-                                        gather(st, site.inner2, parity));
-        break;
-      case Type::outflow_convective: {
-        // alpha = U dt/dx (eq. 43-44), U given or the inner node's normal speed.
-        const Populations inner = gather(st, site.inner1, parity);
-        const auto& fc = fluid.setup().faces[int(site.face)];
-        double U = fc.convective_velocity;
-        if (U < 0) U = std::abs(lbm::cell_moments<false>(inner.data(), nullptr).u[boundary::axis_of(site.face)]);
-        boundary::outflow_convective(f, site.face, site.has_previous ? site.previous : inner,
-                                     inner, U);
-        site.previous = f;
-        site.has_previous = true;
-        break;
-      }
-      default: break;
-    }
+    boundary::rebuild_site(f, site, gather(st, site.inner1, parity), gather(st, site.inner2, parity));
     for (int i = 0; i < Q; ++i) st.at(st.incoming_index(site.cell, i, parity)) = f[i];
   }
 }
@@ -171,24 +146,16 @@ std::array<StepFunction, 2> variant_steps() {
   return {&step_variant<Var, 0>, &step_variant<Var, 1>};
 }
 
-template <Collision C, Forcing F>
-std::array<StepFunction, 2> pick_viscosity(Viscosity v) {
-  return v == Viscosity::newtonian ? variant_steps<C, F, Viscosity::newtonian>()
-                                   : variant_steps<C, F, Viscosity::power_law>();
-}
-
-template <Collision C>
-std::array<StepFunction, 2> pick_forcing(Forcing f, Viscosity v) {
-  switch (f) {
-    case Forcing::none: return pick_viscosity<C, Forcing::none>(v);
-    case Forcing::uniform: return pick_viscosity<C, Forcing::uniform>(v);
-    default: return pick_viscosity<C, Forcing::field>(v);
-  }
-}
-
+// Every {collision x forcing x viscosity} of the models' tables is compiled (lbm/model.hpp);
+// the scene's choice picks one at run time.
 std::array<StepFunction, 2> pick_variant(const FluidSetup& s) {
-  return s.collision == Collision::bgk ? pick_forcing<Collision::bgk>(s.forcing, s.viscosity)
-                                       : pick_forcing<Collision::mrt>(s.forcing, s.viscosity);
+  return core::dispatch(s.collision, [&](auto c) {
+    return core::dispatch(s.forcing, [&](auto f) {
+      return core::dispatch(s.viscosity, [&](auto v) {
+        return variant_steps<decltype(c)::value, decltype(f)::value, decltype(v)::value>();
+      });
+    });
+  });
 }
 
 }  // namespace
@@ -239,7 +206,7 @@ void Fluid::build_on_node_sites() {
             return storage_.index(x + k * normal[0], y + k * normal[1], z + k * normal[2]);
           };
           sites_.push_back({storage_.index(x, y, z), at(1), at(2), face, fc.type, fc.velocity,
-                            fc.density, {}, false});
+                            fc.density, fc.convective_velocity, {}, false});
           break;
         }
       }

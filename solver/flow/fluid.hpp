@@ -9,6 +9,7 @@
 
 #include "boundary/faces.hpp"
 #include "boundary/links.hpp"
+#include "boundary/on_node.hpp"
 #include "lattice/equilibrium.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/lattice_storage.hpp"
@@ -82,7 +83,7 @@ public:
 
   const lbm::LatticeStorage& storage() const { return storage_; }
   lbm::LatticeStorage& storage() { return storage_; }
-  struct OnNodeSite;  // a boundary node rebuilt by an on-node condition
+  using OnNodeSite = boundary::OnNodeSite;  // a boundary node rebuilt by an on-node condition
   // For checkpoints (flow/checkpoint.hpp): the on-node sites' history and the time.
   const std::vector<OnNodeSite>& on_node_sites() const { return sites_; }
   std::vector<OnNodeSite>& on_node_sites_for_restart() { return sites_; }
@@ -110,14 +111,5 @@ private:
   void build_on_node_sites();
 };
 
-struct Fluid::OnNodeSite {
-  std::ptrdiff_t cell, inner1, inner2;
-  boundary::Face face;
-  boundary::Type type;
-  Vec3 velocity;
-  double density;
-  Populations previous;  // convective outflow: last step's rebuilt populations
-  bool has_previous;
-};
 
 }  // namespace biofsi::flow

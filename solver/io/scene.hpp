@@ -35,6 +35,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/enum_names.hpp"
+
 namespace biofsi::io {
 
 // An interval of allowed values for real and integer keys; unbounded by default.
@@ -87,6 +89,12 @@ class SceneSchema {
   SceneSchema& flag(std::string key, bool default_value, std::string help);
   SceneSchema& choice(std::string key, std::optional<std::string> default_value,
                       std::vector<std::string> allowed, std::string help);
+  // A choice among the names of an enumeration (core/enum_names.hpp): its one table gives
+  // the allowed names, so the schema and the parser (Scene::choice_of) cannot disagree.
+  template <class E>
+  SceneSchema& choice_of(std::string key, E default_value, std::string help) {
+    return choice(std::move(key), core::to_string(default_value), core::names_of<E>(), std::move(help));
+  }
   // Written "a, b, c" or "a b c".
   SceneSchema& vector3(std::string key, std::optional<std::array<double, 3>> default_value,
                        std::string unit, std::string help);
@@ -122,6 +130,10 @@ class Scene {
   std::string text(const std::string& key) const;
   bool flag(const std::string& key) const;
   std::string choice(const std::string& key) const;
+  template <class E>
+  E choice_of(const std::string& key) const {
+    return core::from_string<E>(choice(key), key);
+  }
   std::array<double, 3> vector3(const std::string& key) const;
 
   bool given(const std::string& key) const;  // set in the file or by --set (not a default)

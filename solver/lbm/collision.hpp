@@ -371,10 +371,13 @@ inline void collide_block(Block<W>& b, const CollisionParams& p, const PowerLawT
   const BlockMoments<W> m = block_moments<Var::forced>(b);
   double tau[W];
   block_tau<Var>(b, m, p, power_law_tau, tau);
+  // One branch per model of lbm/model.hpp's table.
   if constexpr (Var::collision == Collision::bgk)
     collide_bgk<Var::forced>(b, m, tau);
-  else
+  else if constexpr (Var::collision == Collision::mrt)
     collide_mrt<Var::forced>(b, m, tau, p);
+  else
+    static_assert(Var::collision == Collision::bgk, "collide_block: no update for this collision model");
 }
 
 // Single-cell form.

@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "lattice/mrt.hpp"
 
 namespace biofsi::lbm {
@@ -14,9 +15,17 @@ enum class Collision { bgk, mrt };
 enum class Forcing { none, uniform, field };
 enum class Viscosity { newtonian, power_law };
 
-std::string to_string(Collision);
-std::string to_string(Forcing);
-std::string to_string(Viscosity);
+// The names scenes, run records and kernel names use (core/enum_names.hpp).
+constexpr std::array<core::Named<Collision>, 2> enum_table(Collision) {
+  return {{{Collision::bgk, "bgk"}, {Collision::mrt, "mrt"}}};
+}
+constexpr std::array<core::Named<Forcing>, 3> enum_table(Forcing) {
+  return {{{Forcing::none, "none"}, {Forcing::uniform, "uniform"}, {Forcing::field, "field"}}};
+}
+constexpr std::array<core::Named<Viscosity>, 2> enum_table(Viscosity) {
+  return {{{Viscosity::newtonian, "newtonian"}, {Viscosity::power_law, "power_law"}}};
+}
+using core::to_string;
 
 // Power-law fluid nu = m gammadot^(n-1) (eq. 108), in lattice units.
 // tau is kept inside [tau_min, tau_max]: for n < 1 nu diverges where the shear

@@ -30,12 +30,20 @@
 // (1.3 deg) and change sign at 0.046 rad (2.6 deg), in either reading. Beyond that the
 // "spring" pushes the cilium further over. is_restoring() reports where that happens.
 
+#include <array>
+
+#include "core/enum_names.hpp"
+
 namespace biofsi::structure {
 
 enum class SpringUnits {
   MomentPerRadian, // M = k theta + alpha theta|theta|,       k [N m/rad]
   ForceAtLength,   // M = L (k theta + alpha theta|theta|),   k [N/rad]
 };
+constexpr std::array<core::Named<SpringUnits>, 2> enum_table(SpringUnits) {
+  return {{{SpringUnits::ForceAtLength, "force_at_length"}, {SpringUnits::MomentPerRadian, "moment_per_radian"}}};
+}
+using core::to_string;
 
 struct BasalSpring {
   double k = 0.0;     // linear constant

@@ -60,7 +60,6 @@ TEST(CiliumParameters, BadInputNamesTheParameter) {
   p.cilium_length = 13e-6;  // taller than D/2
   r.cells_per_length = 20;
   EXPECT_THROW(cilium::lattice_setup(p, r), std::invalid_argument);
-  EXPECT_THROW(cilium::linear_density_from_string("heavy"), std::invalid_argument);
 }
 
 TEST(CiliumParameters, PowerLawDriveGivesTheCentreVelocityOfEq115) {

@@ -6,7 +6,7 @@
 
 #include "dpd/diagnostics.hpp"
 #include "dpd/initial_state.hpp"
-#include "dpd/pair_random.hpp"
+#include "core/pair_random.hpp"
 #include "dpd/simulation.hpp"
 
 using namespace biofsi::dpd;
@@ -25,7 +25,7 @@ Parameters two_type_parameters() {
 std::vector<Vec3> brute_force(const Particles& p, const Box& box, const Parameters& par,
                               long step) {
   std::vector<Vec3> f(p.size(), Vec3::Zero());
-  const auto key = step_key(par.seed, step);
+  const auto key = biofsi::core::step_key(par.seed, step);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.frozen[i]) continue;
     for (std::size_t j = 0; j < p.size(); ++j) {
@@ -37,7 +37,7 @@ std::vector<Vec3> brute_force(const Particles& p, const Box& box, const Paramete
       const PairCoefficients c{par.pairs.a(p.type[i], p.type[j]), gamma,
                                std::sqrt(2 * gamma * par.kBT / par.dt)};
       const double rv = rij.dot(p.velocity(i) - p.velocity(j)) / r;
-      const double xi = pair_random(p.id[i], p.id[j], key);
+      const double xi = biofsi::core::pair_random(p.id[i], p.id[j], key);
       f[i] += pair_force_magnitude(1 - r / par.cutoff, rv, xi, c,
                                    WeightGeneral{0.5 * par.weight_exponent}) * rij / r;
     }

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "dpd/pair_force.hpp"
-#include "dpd/pair_random.hpp"
+#include "core/pair_random.hpp"
 #include "dpd/simulation.hpp"
 
 using namespace biofsi::dpd;
@@ -53,7 +53,7 @@ TEST(DpdPairForce, KernelGivesTheFormulaForOnePairAcrossThePeriodicBoundary) {
     const Vec3 rij = box.minimum_image(two.position(0) - two.position(1));
     const double r = rij.norm();
     const double rv = rij.dot(two.velocity(0) - two.velocity(1)) / r;
-    const double xi = pair_random(0, 1, step_key(p.seed, 0));
+    const double xi = biofsi::core::pair_random(0, 1, biofsi::core::step_key(p.seed, 0));
     const Vec3 expected =
         reference_force(r, rv, xi, 25, 4.5, 1, p.dt, s, p.cutoff) * rij / r;
     const auto index = sim.particles().index_by_id();  // the Simulation may reorder

@@ -69,9 +69,11 @@ struct ReferenceFluid {
       fv[i] = fi[i];
     }
     Eigen::Matrix<double, Q, 1> out;
-    if (collision == lbm::Collision::bgk) {
+    switch (collision) {  // one case per model of lbm/model.hpp, from its equations
+    case lbm::Collision::bgk:
       out = fv - (fv - feq) / tau + (1 - 0.5 / tau) * fbar;
-    } else {
+      break;
+    case lbm::Collision::mrt: {
       Eigen::Matrix<double, Q, Q> M;
       for (int r = 0; r < Q; ++r)
         for (int i = 0; i < Q; ++i) M(r, i) = lattice::M[r][i];
@@ -85,6 +87,8 @@ struct ReferenceFluid {
       const Eigen::Matrix<double, Q, Q> I = Eigen::Matrix<double, Q, Q>::Identity();
       const Eigen::Matrix<double, Q, 1> m = M * fv, meq = M * feq, src = M * fbar;
       out = M.inverse() * (m - S * (m - meq) + (I - 0.5 * Eigen::Matrix<double, Q, Q>(S)) * src);
+      break;
+    }
     }
     for (int i = 0; i < Q; ++i) fi[i] = out[i];
   }

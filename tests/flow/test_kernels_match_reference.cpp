@@ -83,9 +83,9 @@ double max_difference_after(const Case& k, int steps) {
 }  // namespace
 
 TEST(Kernels, EveryVariantMatchesTheReferenceToRoundOff) {
-  for (auto col : {Collision::bgk, Collision::mrt})
-    for (auto frc : {Forcing::none, Forcing::uniform, Forcing::field})
-      for (auto vis : {Viscosity::newtonian, Viscosity::power_law})
+  for (auto col : biofsi::core::values_of<Collision>())
+    for (auto frc : biofsi::core::values_of<Forcing>())
+      for (auto vis : biofsi::core::values_of<Viscosity>())
         for (bool walls : {false, true})
           for (bool magic : {false, true}) {
             if (magic && col != Collision::mrt) continue;  // mrt_magic sets MRT rates only

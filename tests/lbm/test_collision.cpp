@@ -52,16 +52,16 @@ TEST(Mrt, ForcingSourceIsMTimesGuoPopulations) {
 
 TEST(Collision, ConservesMassAndAddsTheForceToTheMomentum) {
   const double F[3] = {2e-4, 1e-4, -3e-4};
-  for (auto model : {Collision::bgk, Collision::mrt}) {
+  for (auto model : biofsi::core::values_of<Collision>()) {
     auto f = perturbed_equilibrium(3);
     const double rho0 = lattice::density(f);
     const auto j0 = lattice::momentum(f);
     CollisionParams p;
     p.tau = 0.8;
-    if (model == Collision::bgk)
-      collide_cell<Variant<Collision::bgk, Forcing::field, Viscosity::newtonian>>(f.data(), F, p, newtonian);
-    else
-      collide_cell<Variant<Collision::mrt, Forcing::field, Viscosity::newtonian>>(f.data(), F, p, newtonian);
+    biofsi::core::dispatch(model, [&](auto c) {
+      collide_cell<Variant<decltype(c)::value, Forcing::field, Viscosity::newtonian>>(f.data(), F, p, newtonian);
+      return 0;
+    });
     EXPECT_NEAR(lattice::density(f), rho0, 1e-15);
     const auto j1 = lattice::momentum(f);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(j1[a] - j0[a], F[a], 1e-15);

@@ -138,9 +138,9 @@ int main(int argc, char** argv) {
   }
   omp_set_num_threads(threads);
   std::vector<Variant> variants;
-  for (auto c : {lbm::Collision::bgk, lbm::Collision::mrt})
-    for (auto f : {lbm::Forcing::none, lbm::Forcing::uniform, lbm::Forcing::field})
-      for (auto v : {lbm::Viscosity::newtonian, lbm::Viscosity::power_law})
+  for (auto c : biofsi::core::values_of<lbm::Collision>())
+    for (auto f : biofsi::core::values_of<lbm::Forcing>())
+      for (auto v : biofsi::core::values_of<lbm::Viscosity>())
         variants.push_back({c, f, v});
   for (int n : {size, size2}) {
     if (n <= 0) continue;

@@ -1,1 +1,1 @@
-biofsi_validation_case(membrane_stretch LIBS biofsi_membrane QUICK_TIMEOUT 120)
+biofsi_validation_case(membrane_stretch LIBS biofsi_membrane biofsi_dpd QUICK_TIMEOUT 120)

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "dpd/pair_random.hpp"
+#include "core/pair_random.hpp"
 
-using namespace biofsi::dpd;
+using namespace biofsi::core;
 
 TEST(DpdPairRandom, SymmetricInTheTwoIds) {
   const auto key = step_key(42, 17);

@@ -5,9 +5,9 @@
 #include "dpd/walls.hpp"
 #include "geometry/vessel.hpp"
 
-namespace biofsi::dpd {
+namespace biofsi::ctc {
 
-class VesselWall final : public WallGeometry {
+class VesselWall final : public dpd::WallGeometry {
 public:
   explicit VesselWall(geometry::Vessel vessel) : vessel_(std::move(vessel)) {}
   double signed_distance(const Vec3& x) const override { return vessel_.signed_distance(x); }
@@ -18,4 +18,4 @@ private:
   geometry::Vessel vessel_;
 };
 
-}  // namespace biofsi::dpd
+}  // namespace biofsi::ctc

@@ -14,7 +14,7 @@
 #include "dpd/box.hpp"
 #include "dpd/particles.hpp"
 
-namespace biofsi::membrane {
+namespace biofsi::ctc {
 
 // Appends one particle per vertex (at rest, of the given type) and returns their ids.
 std::vector<std::uint32_t> add_vertex_particles(dpd::Particles& particles,
@@ -31,4 +31,4 @@ Eigen::Matrix3Xd positions_unwrapped(const dpd::Particles& particles,
 void add_forces_to_particles(dpd::Particles& particles, const std::vector<std::uint32_t>& ids,
                              const Eigen::Matrix3Xd& forces);
 
-}  // namespace biofsi::membrane
+}  // namespace biofsi::ctc

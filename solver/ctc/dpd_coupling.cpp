@@ -1,9 +1,9 @@
-#include "membrane/dpd_coupling.hpp"
+#include "ctc/dpd_coupling.hpp"
 
 #include <stdexcept>
 #include <string>
 
-namespace biofsi::membrane {
+namespace biofsi::ctc {
 
 std::vector<std::uint32_t> add_vertex_particles(dpd::Particles& particles,
                                                 const Eigen::Matrix3Xd& vertices, int type) {
@@ -45,4 +45,4 @@ void add_forces_to_particles(dpd::Particles& particles, const std::vector<std::u
   }
 }
 
-}  // namespace biofsi::membrane
+}  // namespace biofsi::ctc

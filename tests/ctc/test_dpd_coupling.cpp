@@ -3,10 +3,11 @@
 
 #include <numeric>
 
-#include "membrane/dpd_coupling.hpp"
+#include "ctc/dpd_coupling.hpp"
 #include "membrane/icosphere.hpp"
 
 using namespace biofsi::membrane;
+using namespace biofsi::ctc;
 
 TEST(DpdCoupling, GatherAndScatterByIdAfterReordering) {
   biofsi::dpd::Particles particles;

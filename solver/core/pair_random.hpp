@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cstdint>
 
-namespace biofsi::dpd {
+namespace biofsi::core {
 
 constexpr std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -32,4 +32,4 @@ inline double pair_random(std::uint32_t id_i, std::uint32_t id_j, std::uint64_t 
   return static_cast<double>(static_cast<std::int64_t>(h)) * scale;
 }
 
-}  // namespace biofsi::dpd
+}  // namespace biofsi::core
