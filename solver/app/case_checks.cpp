@@ -1,9 +1,9 @@
 #include "app/case_checks.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "app/fluid_scene.hpp"
+#include "core/format.hpp"
 #include "units/cost.hpp"
 
 namespace biofsi::app {
@@ -102,9 +102,7 @@ void check_tau_bounds(const io::Scene& scene, const flow::FluidSetup& s) {
 }
 
 std::string cell_text(const Cell& c) {
-  std::ostringstream s;
-  s << "(" << c[0] << ", " << c[1] << ", " << c[2] << ")";
-  return s.str();
+  return fmt::format("({}, {}, {})", c[0], c[1], c[2]);
 }
 
 std::string domain_text(const lbm::Extent& e) {
@@ -132,8 +130,8 @@ void check_output_cells(const io::Scene& scene, const FluidCase& c) {
 void check_speed(const io::Scene& scene, const std::string& key, const std::array<double, 3>& u) {
   const double mach = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * 3.0);  // |u| / c_s, c_s^2 = 1/3
   if (mach > max_prescribed_mach)
-    scene.fail(key, "has the Mach number |u|/c_s = " + units::short_number(mach) + ", above " +
-                        units::short_number(max_prescribed_mach) +
+    scene.fail(key, "has the Mach number |u|/c_s = " + core::short_number(mach) + ", above " +
+                        core::short_number(max_prescribed_mach) +
                         " (compressibility errors grow like Ma^2): lower the speed or refine");
 }
 

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "app/cilium_scene.hpp"
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
@@ -58,14 +60,14 @@ int cilium_command(const CommandLine& cl) {
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
   // Both channels' cells (the reference: one nz-cell column) times the steps of a period.
   const double per_period = double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period;
-  std::printf("biofsi cilium: %d x %d x %d cells, tau %.3g, dx %.3g m, dt %.3g s, %.0f steps per period,"
-              " h = %.2f cells; cost up to %.3g cell updates (%d periods)\n",
-              s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
-              per_period * c.control.max_periods, c.control.max_periods);
+  fmt::print("biofsi cilium: {} x {} x {} cells, tau {:.3g}, dx {:.3g} m, dt {:.3g} s, {:.0f} steps per period,"
+             " h = {:.2f} cells; cost up to {:.3g} cell updates ({} periods)\n",
+             s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
+             per_period * c.control.max_periods, c.control.max_periods);
   std::fflush(stdout);
   if (cl.plan) {  // one line for scripts (reproductions/sweep.sh sums it over a sweep)
-    std::printf("plan: cells_per_length=%d cells=%ld steps_per_period=%.0f max_periods=%d cell_updates_per_period=%.6g\n",
-                c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
+    fmt::print("plan: cells_per_length={} cells={} steps_per_period={:.0f} max_periods={} cell_updates_per_period={:.6g}\n",
+               c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
     return exit_code::done;
   }
   io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume)
@@ -74,8 +76,8 @@ int cilium_command(const CommandLine& cl) {
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());
-    std::printf("biofsi cilium: %s: %d periods (%s) in %.3g s\n", run.root().string().c_str(), r.periods,
-                r.periodic ? "periodic" : "NOT periodic within run.max_periods", r.seconds);
+    fmt::print("biofsi cilium: {}: {} periods ({}) in {:.3g} s\n", run.root().string(), r.periods,
+               r.periodic ? "periodic" : "NOT periodic within run.max_periods", r.seconds);
   });
 }
 

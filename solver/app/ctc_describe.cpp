@@ -3,7 +3,8 @@
 // case is resolved: Reynolds and Mach numbers of the steady flow, u dt, the bond spring's
 // and the rates' dt. Writes nothing.
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "app/ctc_scene.hpp"
@@ -15,7 +16,7 @@ namespace biofsi::app {
 namespace {
 
 void row(const char* name, double dpd, const dpd::DpdUnits& u, dpd::Dimension d, const char* unit) {
-  std::printf("  %-34s %12.6g   %12.6g %s\n", name, dpd, u.to_si(dpd, d), unit);
+  fmt::print("  {:<34} {:>12.6g}   {:>12.6g} {}\n", name, dpd, u.to_si(dpd, d), unit);
 }
 
 }  // namespace
@@ -25,10 +26,10 @@ int ctc_describe_command(const CommandLine& cl) {
   const ctc::CtcParameters p = build_ctc_case(scene);
   const dpd::DpdUnits u = dpd::DpdUnits::table_6_1();
   namespace dim = dpd::dimension;
-  std::printf("biofsi ctc-describe %s: %s vessel\n", scene.file().string().c_str(), ctc::to_string(p.vessel).c_str());
-  std::printf("units: C_l = %g m, C_e = %g J, C_mu = %.4g Pa s, C_t = %.4g s (solver/dpd/units.hpp)\n\n", u.length(),
-              u.energy(), u.viscosity(), u.time());
-  std::printf("  %-34s %12s   %12s\n", "quantity", "DPD", "physical (SI)");
+  fmt::print("biofsi ctc-describe {}: {} vessel\n", scene.file().string(), ctc::to_string(p.vessel));
+  fmt::print("units: C_l = {:g} m, C_e = {:g} J, C_mu = {:.4g} Pa s, C_t = {:.4g} s (solver/dpd/units.hpp)\n\n", u.length(),
+             u.energy(), u.viscosity(), u.time());
+  fmt::print("  {:<34} {:>12}   {:>12}\n", "quantity", "DPD", "physical (SI)");
   row("vessel diameter D", p.layout.diameter, u, dim::length, "m");
   row("bend radii R1", p.layout.outer_bend_radius, u, dim::length, "m");
   row("bend radius R2", p.layout.middle_bend_radius, u, dim::length, "m");
@@ -52,25 +53,25 @@ int ctc_describe_command(const CommandLine& cl) {
 
   const double s = 0.5, n = p.fluid.number_density, eta = dpd::fan_viscosity(s, p.fluid.friction, n, p.fluid.kBT, 1.0);
   row("viscosity eta (Fan et al.)", eta, u, dim::viscosity, "Pa s");
-  std::printf("  (measured by reverse Poiseuille flow: 1.62 for the Table 6.1 fluid, validation/dpd_viscosity)\n\n");
+  fmt::print("  (measured by reverse Poiseuille flow: 1.62 for the Table 6.1 fluid, validation/dpd_viscosity)\n\n");
 
   // Steady Poiseuille flow of the driven tube and the compressibility of the DPD fluid
   // (Groot & Warren 1997: p = n kBT + alpha a n^2, alpha = 0.101, so c_s^2 = kBT + 2 alpha a n).
   const double R = 0.5 * p.layout.diameter, u_max = p.fluid.force_density * R * R / (4.0 * eta);
   const double c_s = std::sqrt(p.fluid.kBT + 2.0 * 0.101 * p.fluid.repulsion * n);
   const double nu = eta / n, spin_up = R * R / (5.78 * nu);
-  std::printf("steady flow (from rest it approaches this over R^2/(5.78 nu) = %.3g time units):\n", spin_up);
+  fmt::print("steady flow (from rest it approaches this over R^2/(5.78 nu) = {:.3g} time units):\n", spin_up);
   row("centreline velocity f R^2/(4 eta)", u_max, u, {1, -1, 0}, "m/s");
-  std::printf("  Reynolds number n u D / eta        %12.4g   (with plasma's density 1000 kg/m^3: %.3g)\n",
-              n * u_max * p.layout.diameter / eta,
-              1000.0 * u.to_si(u_max, {1, -1, 0}) * u.to_si(p.layout.diameter, dim::length) / 1.2e-3);
-  std::printf("  Mach number u / c_s (c_s = %.3g)     %12.4g\n", c_s, u_max / c_s);
-  std::printf("time step checks:\n");
-  std::printf("  u dt / r_c                         %12.4g   (should be << 1)\n", u_max * p.fluid.dt);
-  std::printf("  sqrt(K_s) dt (bond spring)         %12.4g   (velocity Verlet is stable below 2)\n",
-              std::sqrt(p.bonds.spring_constant) * p.fluid.dt);
-  std::printf("  k_on0 dt                           %12.4g   (Monte Carlo probability per step, eq. 89)\n",
-              p.bonds.k_on0 * p.fluid.dt);
+  fmt::print("  Reynolds number n u D / eta        {:>12.4g}   (with plasma's density 1000 kg/m^3: {:.3g})\n",
+             n * u_max * p.layout.diameter / eta,
+             1000.0 * u.to_si(u_max, {1, -1, 0}) * u.to_si(p.layout.diameter, dim::length) / 1.2e-3);
+  fmt::print("  Mach number u / c_s (c_s = {:.3g})     {:>12.4g}\n", c_s, u_max / c_s);
+  fmt::print("time step checks:\n");
+  fmt::print("  u dt / r_c                         {:>12.4g}   (should be << 1)\n", u_max * p.fluid.dt);
+  fmt::print("  sqrt(K_s) dt (bond spring)         {:>12.4g}   (velocity Verlet is stable below 2)\n",
+             std::sqrt(p.bonds.spring_constant) * p.fluid.dt);
+  fmt::print("  k_on0 dt                           {:>12.4g}   (Monte Carlo probability per step, eq. 89)\n",
+             p.bonds.k_on0 * p.fluid.dt);
   return exit_code::done;
 }
 

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "app/commands.hpp"
 #include "app/build_info.hpp"
 #include "app/ctc_scene.hpp"
@@ -15,20 +17,20 @@ namespace biofsi::app {
 int ctc_command(const CommandLine& cl) {
   const io::Scene scene = io::Scene::load(ctc_scene_schema(), cl.scene, cl.overrides);
   const ctc::CtcParameters p = build_ctc_case(scene);
-  std::printf("biofsi ctc: %s vessel, f = %g, K_b = %g, dt = %g, seed %lu, up to %.0f steps\n",
-              ctc::to_string(p.vessel).c_str(), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt,
-              static_cast<unsigned long>(p.run.seed), p.run.max_time / p.fluid.dt);
+  fmt::print("biofsi ctc: {} vessel, f = {:g}, K_b = {:g}, dt = {:g}, seed {}, up to {:.0f} steps\n",
+             ctc::to_string(p.vessel), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt,
+             p.run.seed, p.run.max_time / p.fluid.dt);
   std::fflush(stdout);
   io::RunDirectory run =
       io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const ctc::TransitSummary r = ctc::run_transit(p, run.root());
-    std::printf("biofsi ctc: %s: %s at t = %.4g (%ld steps, %zu particles) in %.3g s; mean bonds %.4g, max %d, "
-                "area expansion max %.3g%%, leaks max %d; membrane sub-steps mean %.3g, max %d\n",
-                run.root().string().c_str(), r.finished ? "transit done" : "transit NOT done by run.max_time",
-                r.transit_time, r.steps, r.particles, r.seconds, r.mean_bonds, r.max_bonds, 100 * r.max_area_expansion,
-                r.max_leaks, r.mean_substeps, r.max_substeps);
+    fmt::print("biofsi ctc: {}: {} at t = {:.4g} ({} steps, {} particles) in {:.3g} s; mean bonds {:.4g}, max {}, "
+               "area expansion max {:.3g}%, leaks max {}; membrane sub-steps mean {:.3g}, max {}\n",
+               run.root().string(), r.finished ? "transit done" : "transit NOT done by run.max_time",
+               r.transit_time, r.steps, r.particles, r.seconds, r.mean_bonds, r.max_bonds, 100 * r.max_area_expansion,
+               r.max_leaks, r.mean_substeps, r.max_substeps);
   });
 }
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "app/case_checks.hpp"
+#include "core/format.hpp"
 #include "units/cost.hpp"
 #include "units/describe.hpp"
 #include "units/dimensionless.hpp"
@@ -15,17 +15,10 @@
 namespace biofsi::app {
 namespace {
 
-std::string g(double x) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.4g", x);
-  return buffer;
-}
+// Four significant digits: the description is read, not parsed.
+std::string g(double x) { return core::significant(x, 4); }
 
-std::string interval(double a, double b) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "[%.4g, %.4g]", a, b);
-  return buffer;
-}
+std::string interval(double a, double b) { return fmt::format("[{}, {}]", g(a), g(b)); }
 
 // Two aligned columns: quantity, value.
 class Table {
@@ -68,7 +61,7 @@ std::string faces_text(const FluidCase& c) {
 void add_model(Table& t, const io::Scene& scene, const FluidCase& c) {
   const auto& e = c.setup.extent;
   t.add("cells", std::to_string(e.nx) + " x " + std::to_string(e.ny) + " x " + std::to_string(e.nz) + " = " +
-                     units::short_number(double(c.cells())));
+                     core::short_number(double(c.cells())));
   t.add("model", scene.choice("fluid.collision") + ", " + scene.choice("fluid.viscosity") + ", force " +
                      scene.choice("forcing.type"));
   t.add("faces", faces_text(c));
@@ -138,10 +131,10 @@ void add_cost(Table& t, const FluidCase& c) {
   const auto& e = c.setup.extent;
   const auto cost = units::estimate_cost({e.nx, e.ny, e.nz}, double(c.run.steps), c.bytes_per_cell);
   t.add("steps", std::to_string(c.run.steps));
-  t.add("cell updates", units::short_number(cost.cell_updates));
-  t.add("memory", units::short_number(cost.bytes) + " bytes (" + g(c.bytes_per_cell) +
+  t.add("cell updates", core::short_number(cost.cell_updates));
+  t.add("memory", core::short_number(cost.bytes) + " bytes (" + g(c.bytes_per_cell) +
                       " bytes/cell: 19 doubles with ghost layers + 5 output doubles; " +
-                      units::short_number(units::physical_memory_bytes()) + " bytes here)");
+                      core::short_number(units::physical_memory_bytes()) + " bytes here)");
 }
 
 void describe_si(const FluidCase& c, std::ostream& out) {
@@ -161,11 +154,9 @@ void describe_si(const FluidCase& c, std::ostream& out) {
   flow.bytes_per_cell = c.bytes_per_cell;
   out << "\nSI units ([units]; Re uses units.viscosity_m2s):\n" << units::describe(u, flow);
   if (c.forcing.type != ForcingType::none) {
-    char line[160];
-    std::snprintf(line, sizeof line, "%-29s%-31s%s\n", "force density |F| (peak)",
-                  (g(u.to_si(c.forcing.peak_magnitude(), units::dim::force_density)) + " N/m^3").c_str(),
-                  g(c.forcing.peak_magnitude()).c_str());
-    out << line;
+    out << fmt::format("{:<29}{:<31}{}\n", "force density |F| (peak)",
+                       g(u.to_si(c.forcing.peak_magnitude(), units::dim::force_density)) + " N/m^3",
+                       g(c.forcing.peak_magnitude()));
   }
 }
 

@@ -3,8 +3,9 @@
 // nothing behind (exit 2); an unstable run keeps what it wrote (exit 3).
 #include <omp.h>
 
-#include <cstdio>
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "app/build_info.hpp"
@@ -38,8 +39,8 @@ io::RunDirectory create_run_directory(const CommandLine& cl, const io::Scene& sc
 void report_finished(const io::RunDirectory& run, const FluidCase& c, const LoopResult& r) {
   const double updates = double(c.cells()) * double(r.steps_done);
   const double mlups = r.seconds > 0 ? updates / r.seconds / 1e6 : 0;
-  std::printf("biofsi: %s: %ld steps of %ld cells in %.3g s wall time: %.3g MLUPS (%d threads)\n",
-              run.root().string().c_str(), r.steps_done, c.cells(), r.seconds, mlups, omp_get_max_threads());
+  fmt::print("biofsi: {}: {} steps of {} cells in {:.3g} s wall time: {:.3g} MLUPS ({} threads)\n",
+             run.root().string(), r.steps_done, c.cells(), r.seconds, mlups, omp_get_max_threads());
 }
 
 int report_unstable(io::RunDirectory& run, const io::Scene& scene, const RunOutputs& outputs, const LoopResult& r) {

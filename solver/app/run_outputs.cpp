@@ -1,8 +1,9 @@
 #include "app/run_outputs.hpp"
 
-#include <cstdio>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "analysis/wall_shear.hpp"
 
@@ -21,9 +22,7 @@ std::vector<std::string> probe_columns(const std::vector<Cell>& probes) {
 
 std::string field_name(long step, long total_steps) {
   const int width = int(std::to_string(total_steps).size());
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "fluid_%0*ld.vti", width, step);
-  return buffer;
+  return fmt::format("fluid_{:0{}}.vti", step, width);
 }
 
 // The fields in VTK point order (x fastest), which is not the storage order

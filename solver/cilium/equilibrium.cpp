@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "structure/static_shape.hpp"
 
@@ -107,10 +108,10 @@ EquilibriumResult solve_equilibrium(CiliumChannel& channel, const EquilibriumOpt
     it.residual = residual;
     out.history.push_back(it);
     if (options.progress)
-      std::fprintf(stderr,
-                   "equilibrium: iteration %3d  tip deflection %.7f L  residual %.2e L  fluid %.2f t_v  "
-                   "static %d it, residual %.1e\n",
-                   k, it.tip_deflection, residual, out.fluid_time, shape.iterations, shape.residual);
+      fmt::print(stderr,
+                 "equilibrium: iteration {:3}  tip deflection {:.7f} L  residual {:.2e} L  fluid {:.2f} t_v  "
+                 "static {} it, residual {:.1e}\n",
+                 k, it.tip_deflection, residual, out.fluid_time, shape.iterations, shape.residual);
     if (residual <= options.shape_tolerance) {
       out.converged = true;
       break;

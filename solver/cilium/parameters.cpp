@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace biofsi::cilium {
 
@@ -18,9 +19,8 @@ int cells(double metres, double dx, const char* name) {
   const double n = metres / dx;
   const int rounded = int(std::lround(n));
   if (rounded < 4 || std::abs(n - rounded) > 1e-6 * n) {
-    std::ostringstream m;
-    m << "cilium box: " << name << " = " << n << " cells is not a whole number >= 4 at this resolution";
-    throw std::invalid_argument(m.str());
+    throw std::invalid_argument(
+        fmt::format("cilium box: {} = {:g} cells is not a whole number >= 4 at this resolution", name, n));
   }
   return rounded;
 }

@@ -3,8 +3,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/format.hpp"
 
 namespace biofsi::geometry {
 
@@ -14,17 +15,11 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument("geometry: " + message);
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 CurvePiece CurvePiece::straight(const Vec3& start, const Vec3& direction, double length) {
   require(length >= 0.0 && std::isfinite(length),
-          "straight segment length = " + number(length) + " is outside [0, inf)");
+          "straight segment length = " + core::significant(length, 6) + " is outside [0, inf)");
   require(direction.norm() > 0.0, "straight segment direction must be non-zero");
   CurvePiece p;
   p.origin_ = start;
@@ -38,9 +33,9 @@ CurvePiece CurvePiece::straight(const Vec3& start, const Vec3& direction, double
 CurvePiece CurvePiece::arc(const Vec3& start, const Vec3& start_tangent,
                            const Vec3& towards_centre, double radius, double angle) {
   require(radius > 0.0 && std::isfinite(radius),
-          "arc radius = " + number(radius) + " is outside (0, inf)");
+          "arc radius = " + core::significant(radius, 6) + " is outside (0, inf)");
   require(angle > 0.0 && angle <= M_PI,
-          "arc angle = " + number(angle) + " is outside (0, pi]");
+          "arc angle = " + core::significant(angle, 6) + " is outside (0, pi]");
   const Vec3 t = start_tangent.normalized();
   const Vec3 n = towards_centre.normalized();
   require(std::abs(t.dot(n)) < 1e-12, "arc: towards_centre must be normal to the tangent");

@@ -1,8 +1,9 @@
 #include "io/csv_writer.hpp"
 
-#include <cstdio>
 #include <set>
 #include <stdexcept>
+
+#include "core/format.hpp"
 
 namespace biofsi::io {
 namespace {
@@ -60,11 +61,9 @@ void CsvWriter::row(std::span<const double> values, std::span<const std::string>
                                 " numbers and " + std::to_string(texts.size()) + " texts, expected " +
                                 std::to_string(numeric_count_) + " and " + std::to_string(text_count_));
   std::string line;
-  char buffer[32];
   for (const double x : values) {
-    std::snprintf(buffer, sizeof buffer, "%.10g", x);
     if (!line.empty()) line += ',';
-    line += buffer;
+    line += core::csv_number(x);
   }
   for (const auto& t : texts) {
     if (!line.empty()) line += ',';

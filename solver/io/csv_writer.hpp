@@ -1,6 +1,6 @@
 #pragma once
 // Time series as CSV: one header line of column names, then one line per row,
-// numbers written with %.10g. Every row is flushed, so a run that becomes
+// numbers written with 10 significant digits (core::csv_number). Every row is flushed, so a run that becomes
 // unstable or is killed keeps every row it wrote.
 //
 // Reading CSV elsewhere uses fast-cpp-csv-parser: #include <libfccp/csv.h>,

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include <fmt/format.h>
+
 namespace biofsi::io {
 namespace {
 
@@ -14,9 +16,7 @@ double now_seconds() {
 
 std::string clock_text(double seconds) {
   const auto s = static_cast<long long>(seconds + 0.5);
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%lld:%02lld:%02lld", s / 3600, s / 60 % 60, s % 60);
-  return buffer;
+  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
 }
 
 ProgressStyle default_style(std::FILE* stream) {
@@ -61,18 +61,16 @@ void ProgressLine::draw(double now) {
   const double rate = elapsed > 0 ? done / elapsed : 0.0;
   const double percent = total_ ? 100.0 * static_cast<double>(step_) / static_cast<double>(total_) : 100.0;
   const std::string eta = rate > 0 && step_ < total_ ? clock_text(static_cast<double>(total_ - step_) / rate) : "-";
-  char line[256];
-  const int length = std::snprintf(line, sizeof line, "%s %5.1f%%  %llu/%llu steps  %.3g steps/s  ETA %s",
-                                   label_.c_str(), percent, static_cast<unsigned long long>(step_),
-                                   static_cast<unsigned long long>(total_), rate, eta.c_str());
-  const std::size_t shown = std::min<std::size_t>(std::max(length, 0), sizeof line - 1);
+  const std::string line =
+      fmt::format("{} {:>5.1f}%  {}/{} steps  {:.3g} steps/s  ETA {}", label_, percent, step_, total_, rate, eta);
+  const std::size_t shown = line.size();
   if (style_ == ProgressStyle::log_lines) {
-    std::fprintf(stream_, "%s\n", line);
+    fmt::print(stream_, "{}\n", line);
     std::fflush(stream_);
     return;
   }
   // Blanks over the rest of a longer previous line.
-  std::fprintf(stream_, "\r%s%*s", line, static_cast<int>(last_length_ > shown ? last_length_ - shown : 0), "");
+  fmt::print(stream_, "\r{}{}", line, std::string(last_length_ > shown ? last_length_ - shown : 0, ' '));
   std::fflush(stream_);
   last_length_ = shown;
 }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/scene_values.hpp"
 
@@ -44,9 +45,7 @@ std::string json_string(const std::string& s) {
       out += '\\';
       out += static_cast<char>(c);
     } else if (c < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", c);
-      out += escape;
+      out += fmt::format("\\u{:04x}", int(c));
     } else {
       out += static_cast<char>(c);
     }
@@ -182,7 +181,7 @@ void RunDirectory::close(RunOutcome outcome, const std::string& message) {
                                                                   : "failed" + suffix;
   set("status", json_string(status));
   set("end_time", json_string(iso_time()));
-  set("wall_time_s", detail::format_number(wall_seconds()));
+  set("wall_time_s", core::shortest_number(wall_seconds()));
   write_run_json();
 }
 

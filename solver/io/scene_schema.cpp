@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "io/scene.hpp"
 #include "io/scene_values.hpp"
 
@@ -54,9 +55,9 @@ bool Range::contains(double x) const {
 
 std::string Range::describe() const {
   std::string text = min ? std::string(min_inclusive ? "[" : "(") : std::string("(");
-  text += min ? detail::format_number(*min) : std::string("-inf");
+  text += min ? core::shortest_number(*min) : std::string("-inf");
   text += ", ";
-  text += max ? detail::format_number(*max) : std::string("inf");
+  text += max ? core::shortest_number(*max) : std::string("inf");
   text += max && max_inclusive ? ']' : ')';
   return text;
 }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/format.hpp"
+
 namespace biofsi::io::detail {
 namespace {
 
@@ -83,12 +85,6 @@ std::string trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-std::string format_number(double x) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
-}
-
 SceneValue parse_value(const KeySpec& spec, const std::string& text) {
   switch (spec.type) {
     case KeyType::real: {
@@ -120,12 +116,12 @@ SceneValue parse_value(const KeySpec& spec, const std::string& text) {
 
 std::string format_value(const SceneValue& value) {
   struct Formatter {
-    std::string operator()(double x) const { return format_number(x); }
+    std::string operator()(double x) const { return core::shortest_number(x); }
     std::string operator()(long n) const { return std::to_string(n); }
     std::string operator()(const std::string& s) const { return s; }
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(const std::array<double, 3>& v) const {
-      return format_number(v[0]) + ", " + format_number(v[1]) + ", " + format_number(v[2]);
+      return core::shortest_number(v[0]) + ", " + core::shortest_number(v[1]) + ", " + core::shortest_number(v[2]);
     }
   };
   return std::visit(Formatter{}, value);

@@ -19,9 +19,6 @@ SceneValue parse_value(const KeySpec& spec, const std::string& text);
 // parse_value(spec, format_value(v)) == v exactly.
 std::string format_value(const SceneValue& value);
 
-// Shortest text that reads back to the same double ("0.5", "1e-06", "inf").
-std::string format_number(double x);
-
 std::string trim(const std::string& s);
 
 }  // namespace biofsi::io::detail

@@ -1,11 +1,11 @@
 #include "io/vtk.hpp"
 
 #include <bit>
-#include <cstdio>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "io/atomic_file.hpp"
 
 namespace biofsi::io {
@@ -25,11 +25,7 @@ std::string xml_escaped(const std::string& s) {
   return out;
 }
 
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", x);
-  return buffer;
-}
+std::string number(double x) { return core::exact_number(x); }
 
 template <class T>
 void append_bytes(std::string& buffer, T value) {

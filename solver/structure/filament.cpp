@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
+
+#include <fmt/format.h>
 
 #include <Eigen/Geometry>
 
@@ -315,12 +316,10 @@ void Filament::check_finite(double dt) const {
   // One vectorised sum instead of a test per entry: NaN and inf propagate into it.
   if (std::isfinite(x_.sum() + u_.sum()))
     return;
-  std::ostringstream msg;
-  msg << "Filament step went non-finite at t = " << time_ << " with dt = " << dt
-      << " (estimated limit " << critical_time_step() << "), K_s = " << p_.stretching
-      << ", K_b = " << p_.bending << ", rho_d = " << p_.excess_linear_density << ", N_b = " << n_
-      << ": reduce dt or use advance()";
-  throw FilamentUnstable(msg.str());
+  throw FilamentUnstable(fmt::format(
+      "Filament step went non-finite at t = {:g} with dt = {:g} (estimated limit {:g}), K_s = {:g}, K_b = {:g}, "
+      "rho_d = {:g}, N_b = {}: reduce dt or use advance()",
+      time_, dt, critical_time_step(), p_.stretching, p_.bending, p_.excess_linear_density, n_));
 }
 
 // SSP-RK3 (Shu-Osher form, eq. 55-60) on (X, U) with dX/dt = U, dU/dt = a(X, U).

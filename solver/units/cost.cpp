@@ -3,36 +3,17 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "core/format.hpp"
+
 namespace biofsi::units {
-
-std::string short_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  std::string s = buffer;
-  const auto e = s.find('e');
-  if (e == std::string::npos) return s;
-  std::string exponent = s.substr(e + 1);
-  const bool negative = exponent[0] == '-';
-  exponent.erase(0, exponent.find_first_not_of("+-0"));
-  return s.substr(0, e + 1) + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
-}
-
-namespace {
-std::string six_digits(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-}  // namespace
 
 CostEstimate estimate_cost(std::array<long, 3> cells, double steps, double bytes_per_cell) {
   for (const long n : cells)
     if (n < 1) throw UnitsError("domain size " + std::to_string(n) + " cells is not allowed: need >= 1");
-  if (!(steps >= 0)) throw UnitsError("step count " + short_number(steps) + " is not allowed: need >= 0");
-  if (!(bytes_per_cell > 0)) throw UnitsError("bytes per cell " + short_number(bytes_per_cell) + " is not allowed: need > 0");
+  if (!(steps >= 0)) throw UnitsError("step count " + core::short_number(steps) + " is not allowed: need >= 0");
+  if (!(bytes_per_cell > 0)) throw UnitsError("bytes per cell " + core::short_number(bytes_per_cell) + " is not allowed: need > 0");
   CostEstimate c;
   c.cells = cells;
   c.cell_count = static_cast<double>(cells[0]) * static_cast<double>(cells[1]) * static_cast<double>(cells[2]);
@@ -49,18 +30,18 @@ double physical_memory_bytes() {
 
 void check_tau(double tau, double tau_min) {
   if (!(tau > tau_min))
-    throw UnitsError("relaxation time tau = " + six_digits(tau) + " is too small: allowed (" +
-                     six_digits(tau_min) + ", inf); lattice viscosity (tau - 0.5)/3 = " +
-                     short_number(lattice::viscosity_of_tau(tau)) + " (eq. 11)");
+    throw UnitsError("relaxation time tau = " + core::significant(tau, 6) + " is too small: allowed (" +
+                     core::significant(tau_min, 6) + ", inf); lattice viscosity (tau - 0.5)/3 = " +
+                     core::short_number(lattice::viscosity_of_tau(tau)) + " (eq. 11)");
 }
 
 void check_mach(const LatticeUnits& units, double velocity, double mach_max) {
   const double ma = units.mach(velocity);
   if (!(ma <= mach_max))
-    throw UnitsError("Mach number u/c_s = " + short_number(ma) + " exceeds the bound " + short_number(mach_max) +
-                     " (u = " + short_number(velocity) + " m/s = " +
-                     short_number(units.to_lattice(velocity, dim::velocity)) + " lattice units, dx = " +
-                     short_number(units.dx()) + " m, dt = " + short_number(units.dt()) +
+    throw UnitsError("Mach number u/c_s = " + core::short_number(ma) + " exceeds the bound " + core::short_number(mach_max) +
+                     " (u = " + core::short_number(velocity) + " m/s = " +
+                     core::short_number(units.to_lattice(velocity, dim::velocity)) + " lattice units, dx = " +
+                     core::short_number(units.dx()) + " m, dt = " + core::short_number(units.dt()) +
                      " s): lower dt (a smaller tau) or refine dx");
 }
 
@@ -68,8 +49,8 @@ void check_memory(const CostEstimate& cost, std::optional<double> memory_budget)
   const double budget = memory_budget.value_or(physical_memory_bytes());
   if (cost.bytes > budget)
     throw UnitsError("domain " + std::to_string(cost.cells[0]) + "x" + std::to_string(cost.cells[1]) + "x" +
-                     std::to_string(cost.cells[2]) + " cells needs " + short_number(cost.bytes) +
-                     " bytes, more than the " + short_number(budget) + " bytes of " +
+                     std::to_string(cost.cells[2]) + " cells needs " + core::short_number(cost.bytes) +
+                     " bytes, more than the " + core::short_number(budget) + " bytes of " +
                      (memory_budget ? "the memory budget" : "memory"));
 }
 

@@ -30,7 +30,4 @@ void check_mach(const LatticeUnits& units, double velocity, double mach_max = 0.
 // "domain 2000x2000x2000 cells needs 2.4e12 bytes, more than the 2.5e10 bytes of memory".
 void check_memory(const CostEstimate& cost, std::optional<double> memory_budget = std::nullopt);
 
-// "2.4e12", "25", "1.28e4": three significant digits, no '+' or leading zeros in the exponent.
-std::string short_number(double x);
-
 }  // namespace biofsi::units

@@ -1,20 +1,17 @@
 #include "units/describe.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <vector>
 
+#include "core/format.hpp"
 #include "units/cost.hpp"
 #include "units/dimensionless.hpp"
 
 namespace biofsi::units {
 namespace {
 
-std::string g(double x, const char* unit = "") {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.4g%s%s", x, *unit ? " " : "", unit);
-  return buffer;
-}
+// Four significant digits and the unit, if any.
+std::string g(double x, const char* unit = "") { return core::significant(x, 4) + (*unit ? " " : "") + unit; }
 
 struct Row {
   std::string name, si, lattice;
@@ -64,12 +61,12 @@ std::string describe(const LatticeUnits& u, const FlowDescription& flow) {
   rows.push_back({"Ma = u0 / c_s", "", g(u.mach(flow.velocity))});
   const CostEstimate cost = estimate_cost(flow.cells, flow.steps, flow.bytes_per_cell > 0 ? flow.bytes_per_cell : 1);
   const std::string cells = std::to_string(flow.cells[0]) + " x " + std::to_string(flow.cells[1]) + " x " +
-                            std::to_string(flow.cells[2]) + " = " + short_number(cost.cell_count);
+                            std::to_string(flow.cells[2]) + " = " + core::short_number(cost.cell_count);
   rows.push_back({"cells", cells, ""});
-  rows.push_back({"steps", short_number(flow.steps) + " (" + g(flow.steps * u.dt(), "s") + ")", ""});
-  rows.push_back({"cell updates", short_number(cost.cell_updates), ""});
+  rows.push_back({"steps", core::short_number(flow.steps) + " (" + g(flow.steps * u.dt(), "s") + ")", ""});
+  rows.push_back({"cell updates", core::short_number(cost.cell_updates), ""});
   if (flow.bytes_per_cell > 0)
-    rows.push_back({"memory", short_number(cost.bytes) + " bytes (" + g(flow.bytes_per_cell) + " bytes/cell)", ""});
+    rows.push_back({"memory", core::short_number(cost.bytes) + " bytes (" + g(flow.bytes_per_cell) + " bytes/cell)", ""});
   return aligned(rows);
 }
 

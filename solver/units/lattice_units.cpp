@@ -1,16 +1,13 @@
 #include "units/lattice_units.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/format.hpp"
 
 namespace biofsi::units {
 namespace {
 
-std::string g(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
+std::string g(double x) { return core::significant(x, 6); }
 
 void require_positive(const char* name, double value, const char* unit) {
   if (!(value > 0) || !std::isfinite(value))

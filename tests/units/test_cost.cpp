@@ -62,13 +62,6 @@ TEST(Cost, TauAndMachChecks) {
   EXPECT_EQ(error_of([&] { check_mach(u, 1.0, 0.3); }), "(no error)");
 }
 
-TEST(Cost, ShortNumbers) {
-  EXPECT_EQ(short_number(2.4e12), "2.4e12");
-  EXPECT_EQ(short_number(3.75e-8), "3.75e-8");
-  EXPECT_EQ(short_number(25), "25");
-  EXPECT_EQ(short_number(12800), "1.28e4");
-}
-
 TEST(Describe, AlignedLinesWithTheBaselineNumbers) {
   const LatticeUnits u = LatticeUnits::from_tau({24e-6, 80}, 1.2e-6, 1000, 2.0);
   FlowDescription flow{24e-6, 0.01, 119.366207, std::nullopt, std::nullopt, {80, 16, 40}, 2.234e5, 344};

@@ -1,0 +1,66 @@
+#include "ctc/transit_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace biofsi::ctc {
+
+namespace {
+
+std::string describe_state(const CtcSystem& system) {
+  const CtcParameters& p = system.parameters();
+  return fmt::format("t = {:g} (step {}), dt = {:g}, f = {:g}, K_b = {:g}, mu0 = {:g}, K_s = {:g}", system.time(),
+                     system.step_count(), p.fluid.dt, p.fluid.force_density, p.cell.membrane.bending_stiffness,
+                     p.cell.membrane.wlc.shear_modulus, p.bonds.spring_constant);
+}
+
+void sample(const CtcSystem& system, const CellState& c, TransitSampler& sampler, TransitWriters& writers) {
+  writers.write_sample(sampler.sample(c));
+  if (!c.centre.allFinite() || !c.velocity.allFinite())
+    throw std::runtime_error("ctc: the cell's centre or velocity is not finite at " + describe_state(system));
+}
+
+}  // namespace
+
+TransitSchedule TransitSchedule::of(const CtcSystem& system) {
+  const CtcParameters& p = system.parameters();
+  TransitSchedule s;
+  s.sample_every = std::max(1L, std::lround(p.run.sample_interval / p.fluid.dt));
+  s.snapshot_every = p.run.snapshot_interval > 0 ? std::max(1L, std::lround(p.run.snapshot_interval / p.fluid.dt)) : 0;
+  s.max_steps = std::lround(p.run.max_time / p.fluid.dt);
+  s.length = system.transit_length();
+  return s;
+}
+
+TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, TransitSampler& sampler,
+                         TransitWriters& writers, StepPolicy& policy, io::ProgressLine& progress) {
+  TransitOutcome o{false, false, sampler.initial()};
+  sample(system, o.last, sampler, writers);
+  if (schedule.snapshot_every) writers.write_snapshot();
+  try {
+    for (long n = 1; n <= schedule.max_steps; ++n) {
+      system.step();
+      sampler.count_step();
+      writers.write_bond_events();
+      o.interrupted = policy.stop_now();  // read once: this step then ends the run like the last one
+      const bool last = n == schedule.max_steps || o.interrupted;
+      if (n % schedule.sample_every == 0 || last) {
+        o.last = system.cell_state();
+        sample(system, o.last, sampler, writers);
+        if (o.last.travelled >= schedule.length) o.finished = true;
+      }
+      if (schedule.snapshot_every && (n % schedule.snapshot_every == 0 || o.finished || last)) writers.write_snapshot();
+      progress.update(static_cast<std::uint64_t>(n));
+      if (o.finished || o.interrupted) break;
+    }
+  } catch (const std::domain_error& e) {  // a WLC spring reached l_max, a degenerate triangle, ...
+    throw std::runtime_error(std::string("ctc: membrane unstable (") + e.what() + ") at " + describe_state(system));
+  }
+  return o;
+}
+
+}  // namespace biofsi::ctc

@@ -1,0 +1,51 @@
+#pragma once
+// The time loop of a transit (ctc/transit.hpp): step by step until the cell has travelled
+// the transit length, run.max_time is reached or the policy stops it. What is measured is
+// the sampler's (transit_samplers.hpp), what is written the writers' (transit_writers.hpp);
+// the loop steps the system, calls them when due and asks the policy after every step
+// whether to stop. A run lifecycle (signals, the run's status) is a StepPolicy: it hooks in
+// there and nowhere else.
+#include "core/stop_on_signal.hpp"
+#include "ctc/system.hpp"
+#include "ctc/transit_samplers.hpp"
+#include "ctc/transit_writers.hpp"
+#include "io/progress.hpp"
+
+namespace biofsi::ctc {
+
+class StepPolicy {
+public:
+  virtual ~StepPolicy() = default;
+  // Polled once after every step: true ends the run with that step, sampled as a last one.
+  virtual bool stop_now() = 0;
+};
+
+// The transit's own policy: SIGINT/SIGTERM stop the run at the end of the step (core/stop_on_signal.hpp).
+class StopOnSignalPolicy final : public StepPolicy {
+public:
+  bool stop_now() override { return stop_.requested(); }
+
+private:
+  core::StopOnSignal stop_;
+};
+
+// When the loop samples, snapshots and stops, in steps (from run.*).
+struct TransitSchedule {
+  long sample_every = 1, snapshot_every = 0;  // 0: no snapshots
+  long max_steps = 0;
+  double length = 0;  // the transit length the cell travels
+  static TransitSchedule of(const CtcSystem& system);
+};
+
+struct TransitOutcome {
+  bool finished = false;     // the cell travelled the transit length (else run.max_time or a stop)
+  bool interrupted = false;  // the policy stopped the run (possibly in its finishing step)
+  CellState last;            // the last sampled state
+};
+
+// Samples (and snapshots) the initial state, then steps until the end. Throws
+// std::runtime_error naming the time, the cause and the parameters when the run goes unstable.
+TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, TransitSampler& sampler,
+                         TransitWriters& writers, StepPolicy& policy, io::ProgressLine& progress);
+
+}  // namespace biofsi::ctc

@@ -1,0 +1,92 @@
+#include "ctc/transit_writers.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace biofsi::ctc {
+
+SnapshotWriter::SnapshotWriter(const std::filesystem::path& directory, const CtcSystem& system)
+    : directory_(directory), pvd_(directory / "membrane.pvd") {
+  for (const auto& t : system.membrane().mesh().triangles()) mesh_.triangles.push_back({t[0], t[1], t[2]});
+}
+
+void SnapshotWriter::write(const CtcSystem& system) {
+  const Eigen::Matrix3Xd x = system.vertex_positions(), v = system.vertex_velocities();
+  mesh_.points.resize(x.cols());
+  for (Eigen::Index k = 0; k < x.cols(); ++k) mesh_.points[k] = {x(0, k), x(1, k), x(2, k)};
+  std::vector<double> velocity(v.data(), v.data() + v.size());
+  const Eigen::VectorXd d = system.vertex_wall_distances();
+  const std::vector<double> wall_distance(d.data(), d.data() + d.size());
+  std::vector<double> receptor(x.cols(), 0.0), bonded(x.cols(), 0.0);
+  for (std::size_t r = 0; r < system.receptor_vertices().size(); ++r) {
+    receptor[system.receptor_vertices()[r]] = 1.0;
+    if (system.adhesion() && system.bonds().ligand_of(static_cast<int>(r)) >= 0)
+      bonded[system.receptor_vertices()[r]] = 1.0;
+  }
+  const std::string name = fmt::format("membrane_{:04}.vtp", count_++);
+  io::write_vtp(directory_ / name, mesh_,
+                {io::PointArray::interleaved_vector("velocity", velocity), io::PointArray::scalar("receptor", receptor),
+                 io::PointArray::scalar("bonded", bonded), io::PointArray::scalar("wall_distance", wall_distance)});
+  pvd_.add(system.time(), directory_ / name);
+}
+
+TransitWriters::TransitWriters(const std::filesystem::path& directory, const CtcSystem& system)
+    : system_(system),
+      series_(directory / "series.csv",
+              {"time", "x", "y", "z", "vx", "vy", "vz", "speed", "travelled", "axis_offset", "bonds", "area",
+               "volume", "area_ratio", "volume_ratio", "leaks", "substeps", "contact_area", "receptors_in_reach",
+               "min_wall_distance"}),
+      events_(directory / "bond_events.csv",
+              {"time", "formed", "receptor", "ligand", "ligand_x", "ligand_y", "ligand_z", "ligand_arclength"}),
+      leaks_(directory / "leaks.csv", {"time", "x", "y", "z", "type", "membrane_distance", "wall_distance"}),
+      snapshots_(directory, system) {}
+
+void TransitWriters::write_sample(const CellSample& s) {
+  const double t = system_.time();
+  for (std::size_t k = 0; k < std::min<std::size_t>(s.leaked.size(), 50); ++k) {
+    const auto& l = s.leaked[k];
+    leaks_.row({t, l.position.x(), l.position.y(), l.position.z(), double(l.type), l.membrane_distance,
+                l.wall_distance});
+  }
+  const CellState& c = s.cell;
+  series_.row({t, c.centre.x(), c.centre.y(), c.centre.z(), c.velocity.x(), c.velocity.y(), c.velocity.z(),
+               c.velocity.norm(), c.travelled, s.axis_offset, double(s.bonds), c.area, c.volume, s.area_ratio,
+               s.volume_ratio, double(s.leaked.size()), double(s.interval_substeps), s.contact.area,
+               double(s.contact.free_receptors), s.contact.min_distance});
+}
+
+void TransitWriters::write_bond_events() {
+  if (!system_.adhesion()) return;
+  const double t = system_.time();
+  for (const auto& bond : system_.last_events().formed) {
+    const Vec3 l = system_.ligand_position(bond.ligand);
+    events_.row({t, 1.0, double(bond.receptor), double(bond.ligand), l.x(), l.y(), l.z(),
+                 system_.ligand_arclength(bond.ligand)});
+  }
+  for (const auto& r : system_.last_events().ruptured) {
+    const Vec3 l = system_.ligand_position(r.bond.ligand);
+    events_.row({t, 0.0, double(r.bond.receptor), double(r.bond.ligand), l.x(), l.y(), l.z(),
+                 system_.ligand_arclength(r.bond.ligand)});
+  }
+}
+
+void write_bond_histogram(const std::filesystem::path& file, const std::map<int, long>& steps_with, long steps) {
+  io::CsvWriter histogram(file, {"bonds", "fraction"});
+  for (const auto& [bonds, n] : steps_with) histogram.row({double(bonds), double(n) / double(steps)});
+}
+
+void write_summary(const std::filesystem::path& file, const TransitSummary& out) {
+  io::CsvWriter summary(file, {"finished", "transit_time", "mean_speed", "mean_bonds", "max_bonds", "bonds_formed",
+                               "formation_sites", "hotspot_arclength", "max_area_expansion", "min_volume_ratio",
+                               "max_leaks", "max_height", "max_axis_offset", "steps", "particles", "seconds",
+                               "mean_substeps", "max_substeps", "max_contact_area"});
+  summary.row({double(out.finished), out.transit_time, out.mean_speed, out.mean_bonds, double(out.max_bonds),
+               double(out.bonds_formed), double(out.formation_sites), out.hotspot_arclength, out.max_area_expansion,
+               out.min_volume_ratio, double(out.max_leaks), out.max_height, out.max_axis_offset, double(out.steps),
+               double(out.particles), out.seconds, out.mean_substeps, double(out.max_substeps), out.max_contact_area});
+}
+
+}  // namespace biofsi::ctc
