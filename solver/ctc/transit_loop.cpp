@@ -49,7 +49,7 @@ TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, Tra
       o.interrupted = policy.stop_now();  // read once: this step then ends the run like the last one
       const bool last = n == schedule.max_steps || o.interrupted;
       if (n % schedule.sample_every == 0 || last) {
-        o.last = system.cell_state();
+        o.last = cell_state_now(system);
         sample(system, o.last, sampler, writers);
         if (o.last.travelled >= schedule.length) o.finished = true;
       }

@@ -33,7 +33,14 @@ void formation_sites(std::vector<double> s, double L, TransitSummary& out) {
 
 }  // namespace
 
-TransitSampler::TransitSampler(const CtcSystem& system) : system_(system), initial_(system.cell_state()) {}
+CellState cell_state_now(const CtcSystem& system) {
+  alignas(16) const CellState c = system.cell_state();
+  CellState copy;
+  copy = c;
+  return copy;
+}
+
+TransitSampler::TransitSampler(const CtcSystem& system) : system_(system), initial_(cell_state_now(system)) {}
 
 void TransitSampler::count_step() {
   const int substeps = system_.fluid().last_fast_substeps();
