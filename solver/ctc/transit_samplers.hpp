@@ -21,10 +21,11 @@ struct CellSample {
   double area_ratio = 0, volume_ratio = 0; // A / A0, V / V0
 };
 
-// The cell's state now (CtcSystem::cell_state). Its centre's x differs at round-off with the
-// alignment of the CellState it is returned into (Eigen computes two of the three row means
-// as one packet when the destination allows it), so every sample reads it into the same
-// 16-byte-aligned place: the digits of series.csv then do not depend on where the caller keeps it.
+// The cell's state now (CtcSystem::cell_state). Its centre's x and z differ at round-off with
+// the alignment of the CellState it is returned into (Eigen computes two of the three row means
+// as one packet, which two depending on the destination's address mod 16), so every sample
+// reads it into the same 16-byte-aligned place: the digits of series.csv then do not depend on
+// where the caller keeps it.
 CellState cell_state_now(const CtcSystem& system);
 
 class TransitSampler {

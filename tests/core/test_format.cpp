@@ -52,7 +52,8 @@ TEST(Format, ShortestReadsBackAndKeepsTheExponentForm) {
   EXPECT_EQ(shortest_number(0.5), "0.5");
   EXPECT_EQ(shortest_number(1e-6), "1e-06");
   EXPECT_EQ(shortest_number(1e6), "1e+06");  // fmt's shortest form would write 1000000
-  EXPECT_EQ(shortest_number(100000), "100000");
+  EXPECT_EQ(shortest_number(100000), "1e+05");  // the shorter of the two forms
+  EXPECT_EQ(shortest_number(123456), "123456");
   EXPECT_EQ(shortest_number(INFINITY), "inf");
   std::mt19937_64 random(11);
   std::uniform_real_distribution<double> value(-1e3, 1e3);
