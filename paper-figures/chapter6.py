@@ -4,7 +4,7 @@ figures, comparison table and report from the run folders of reproductions/chapt
 usage: /usr/bin/python3 paper-figures/chapter6.py OUT REPORT
   OUT     a results folder, e.g. results/chapter6/quick, holding one folder per run named
           <case>_s<seed> (reproductions/sweep.sh with reproductions/chapter6/sweep.conf), each
-          written by solver/ctc/transit.cpp: series.csv, bond_events.csv, bond_histogram.csv,
+          written by solver/ctc/transit_writers.cpp: series.csv, bond_events.csv, bond_histogram.csv,
           summary.csv, scene.ini, membrane.pvd
   REPORT  the markdown report to (over)write, e.g. reproductions/chapter6/REPORT.md
 Writes OUT/figures/*.{png,pdf}, OUT/comparison.csv and REPORT. Any subset of the runs may be

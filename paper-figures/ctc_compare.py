@@ -29,7 +29,7 @@ RULES = f"""* mean and maximum bond number, and the K_b bond ratio: agrees if th
 * number of formation sites: the thesis value in the CI or within +-{SITES_TOLERANCE} site;
 * hotspot: the same centreline segment (inlet straight, bend 1, bend 2 upstream/downstream half,
   bend 3, outlet straight; boundaries from each run's scene.ini) as the thesis names; the reproduced
-  hotspot is the largest cluster of the seed-pooled formation events (clusters as solver/ctc/transit.cpp:
+  hotspot is the largest cluster of the seed-pooled formation events (clusters as solver/ctc/transit_samplers.cpp:
   events closer than {SITE_GAP:g} along the centreline join);
 * "no bonds formed" (straight vessel), leaks and unfinished transits: exact (0 in every seed);
 * max area expansion: below 6 % in every seed;

@@ -29,7 +29,7 @@ LABELS = {"curved_f30": "curved, f = 30", "straight_f30": "straight, f = 30", "c
           "curved_f45": "curved, f = 45", "curved_f15_kb500": "curved, f = 15, K_b = 500"}
 COLOURS = {"curved_f30": "tab:red", "straight_f30": "tab:blue", "curved_f15": "tab:green",
            "curved_f45": "tab:purple", "curved_f15_kb500": "tab:orange"}
-SITE_GAP = 9.0  # as solver/ctc/transit.cpp: formations further apart along the centreline (one d_c) are separate sites
+SITE_GAP = 9.0  # as solver/ctc/transit_samplers.cpp: formations further apart along the centreline (one d_c) are separate sites
 HOTSPOT_BIN = 5.0  # bin width of the formation histogram along the centreline
 SPEED_BIN = 2.0    # y-bins of the speed profiles compared in 6.4 (averages out the DPD noise of the centre velocity)
 
@@ -311,7 +311,7 @@ def bond_probability(run):
 
 
 def formation_clusters(arclengths, length):
-    """(number of sites, hotspot arclength) of formation events as solver/ctc/transit.cpp clusters
+    """(number of sites, hotspot arclength) of formation events as solver/ctc/transit_samplers.cpp clusters
     them: sorted, a gap > SITE_GAP starts a new site, periodic over the centreline length."""
     s = np.sort(np.asarray(arclengths, float))
     if s.size == 0:

@@ -13,6 +13,10 @@
 //   fields/       flow (velocity, vorticity, Q) and cilium VTK snapshots of the recorded
 //                 cycle at fields_per_period phases (Fig. 4.7-4.9; cilium/field_snapshots.hpp)
 //   checkpoint/   the state after the last whole cycle (see StudyControl::resume)
+// run_study wires its parts: study_setup.hpp (the start: rest, resume, warm start),
+// study_loop.hpp (the cycles and the CyclePolicy that ends them and checkpoints),
+// study_samplers.hpp (what is measured), study_writers.hpp and study_checkpoint.hpp (what is
+// written), study_summary.hpp (the numbers of summary.csv).
 #include <filesystem>
 #include <map>
 #include <optional>

@@ -15,7 +15,7 @@
 //             (GSL), sampled at the target's points and walked out from the base at the
 //             target's segment length, so the resampled cilium is inextensible as well;
 //   phase     the caller starts the target at step 0 from a source at a whole number of
-//             periods: sin(2 pi n / T) is 0 at both (cilium/study.cpp does this).
+//             periods: sin(2 pi n / T) is 0 at both (cilium/study_setup.cpp does this).
 // The reference (no-cilium) column is carried the same way.
 #include "cilium/channel.hpp"
 

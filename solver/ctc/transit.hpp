@@ -15,6 +15,8 @@
 // unstable (a spring beyond its maximum length, a non-finite position) throws
 // std::runtime_error naming the time, the cause and the parameters involved; what was
 // written up to then stays.
+// run_transit wires its parts: transit_loop.hpp (the steps and the StepPolicy that may stop
+// them), transit_samplers.hpp (what is measured), transit_writers.hpp (what is written).
 #include <filesystem>
 
 #include "ctc/parameters.hpp"

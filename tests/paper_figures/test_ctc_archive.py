@@ -16,7 +16,7 @@ import ctc_runs  # noqa: E402
 
 
 def write_run(folder, seed, transit_time):
-    """A run folder as solver/ctc/transit.cpp writes it (the tables the report reads)."""
+    """A run folder as solver/ctc/transit_writers.cpp writes it (the tables the report reads)."""
     os.makedirs(folder)
     files = {
         "summary.csv": f"finished,transit_time,seed\n1,{transit_time},{seed}\n",
