@@ -7,7 +7,7 @@ PYTHON   := /usr/bin/python3
 CMAKE_FLAGS ?=
 CASES    := $(notdir $(patsubst %/check.cpp,%,$(wildcard validation/*/check.cpp)))
 
-.PHONY: deps build debug test validate bench stress demo figures clean \
+.PHONY: deps build debug test validate bench bench-accuracy stress demo figures clean \
         reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6 \
         reproduce-chapter6-contact archive-chapter6 reproduce-chapter4-resolution archive-chapter4-resolution \
         figures-chapter4 figures-chapter5 figures-chapter6
@@ -40,6 +40,14 @@ bench: build
 	cmake -S . -B $(BUILD) -DBIOFSI_WITH_PALABOS_BENCH=ON >/dev/null
 	cmake --build $(BUILD) -j $(JOBS)
 	bash validation/bench/run.sh $(BUILD) results/bench $(LAMMPS)
+
+# The accuracy-cost benchmark alone (make bench runs it as its step 5): builds only its two
+# programs; ACCURACY_FULL=1 for the full sweep (validation/bench/accuracy.sh).
+bench-accuracy: deps $(BUILD)/CMakeCache.txt
+	@bash .ci/deps.sh bench
+	cmake -S . -B $(BUILD) -DBIOFSI_WITH_PALABOS_BENCH=ON >/dev/null
+	cmake --build $(BUILD) -j $(JOBS) --target biofsi_bench_accuracy biofsi_bench_palabos_accuracy
+	bash validation/bench/accuracy.sh $(BUILD) results/bench
 
 stress: build
 	$(BUILD)/validation/stress/biofsi_stress results/stress

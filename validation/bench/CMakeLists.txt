@@ -27,3 +27,11 @@ endif()
 # The whole coupled cilium step against its kernel-only rate (cilium_step.cpp).
 add_executable(biofsi_bench_cilium_step cilium_step.cpp)
 target_link_libraries(biofsi_bench_cilium_step PRIVATE biofsi_cilium)
+
+# The accuracy-cost benchmark, biofsi's side (accuracy.cpp; the Palabos side is
+# palabos/accuracy.cpp): reuses the validation cases' setups.
+add_executable(biofsi_bench_accuracy accuracy.cpp)
+target_include_directories(biofsi_bench_accuracy PRIVATE
+  ${PROJECT_SOURCE_DIR}/validation/poiseuille ${PROJECT_SOURCE_DIR}/validation/square_duct
+  ${PROJECT_SOURCE_DIR}/validation/womersley)
+target_link_libraries(biofsi_bench_accuracy PRIVATE biofsi_cilium biofsi_validation_harness)

@@ -5,8 +5,10 @@
 #   BUILD_DIR  the CMake build folder (configured with -DBIOFSI_WITH_PALABOS_BENCH=ON
 #              for the Palabos rows)
 #   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, dpd_ratios.csv, machine.txt, *.log, lbm.png/.pdf
+#              and the accuracy-cost files of accuracy.sh
 #   LAMMPS     optional path to an lmp binary with pair_style dpd
-# Environment (optional): BENCH_SIZE (128), BENCH_SIZE2 (100), PALABOS_RANKS ("1 2"),
+# Environment (optional): BENCH_ACCURACY (1; 0 skips the accuracy-cost step, accuracy.sh,
+#   whose own knobs it documents), BENCH_SIZE (128), BENCH_SIZE2 (100), PALABOS_RANKS ("1 2"),
 #   PALABOS_ARGS, MPIRUN (mpirun), STREAM_STATISTIC (median; "best" = STREAM's own
 #   convention, steadier on a busy machine). Thread binding is left to the environment
 #   (OMP_PROC_BIND passes through; Open MPI binds ranks to cores by default).
@@ -271,7 +273,13 @@ if [[ $(wc -l < "$out/dpd_ratios.csv") -gt 1 ]]; then
   column -t -s, "$out/dpd_ratios.csv" 2>/dev/null || cat "$out/dpd_ratios.csv"
 fi
 
-# --- 5. figure -----------------------------------------------------------------------
+# --- 5. accuracy against cost, biofsi and Palabos (accuracy.sh; BENCH_ACCURACY=0 skips it) ---
+# Its ratios go to accuracy_ratios.csv: ratios.csv above is the kernel table.
+if [[ ${BENCH_ACCURACY:-1} == 1 ]]; then
+  bash "$here/accuracy.sh" "$build" "$out" || fail "accuracy.sh" accuracy.log
+fi
+
+# --- 6. figure -----------------------------------------------------------------------
 if /usr/bin/python3 "$root/paper-figures/bench.py" "$out"; then
   note "figure: $out/lbm.png, $out/lbm.pdf"
 else

@@ -32,8 +32,8 @@
 #include <fstream>
 #include <vector>
 
-#include "channel.hpp"
 #include "lattice/mrt.hpp"
+#include "poiseuille_case.hpp"
 #include "summary.hpp"
 
 using namespace biofsi;
@@ -41,48 +41,12 @@ using biofsi::validation::Summary;
 
 namespace {
 
-struct Result {
-  double error;           // against the continuous parabola
-  double discrete_error;  // against parabola + the bounce-back slip of Lambda
-  double seconds;
-  long steps;
-  std::vector<double> u;  // u_x(z) at (0, 0), for Fig. 3.1
-};
-
-// Lambda of the exact bounce-back solution; NaN where no closed form is used
-// (MRT with the thesis rates has two odd rates, s_q and s_m, in play).
-double bounce_back_lambda(lbm::Collision model, double tau, bool magic) {
-  if (model == lbm::Collision::bgk) return (tau - 0.5) * (tau - 0.5);
-  return magic ? 3.0 / 16.0 : NAN;
-}
+using Result = validation::poiseuille::Result;
 
 Result run_channel(lbm::Collision model, int n_along, int H, double tau, double u_max,
                    bool magic = false) {
-  flow::FluidSetup s;
-  s.extent = {n_along, n_along == 150 ? 30 : n_along, H};
-  s.collision = model;
-  s.forcing = lbm::Forcing::uniform;
-  s.params.tau = tau;
-  s.params.mrt_magic = magic;
-  const double nu = biofsi::lattice::viscosity_of_tau(tau);
-  const double f = 8.0 * nu * u_max / (double(H) * H);
-  s.params.force = {f, 0, 0};
-  validation::bounce_back_plates(s);
-  validation::Stopwatch clock;
-  flow::Fluid fluid(s);
-  fluid.initialize_uniform(1.0, {0, 0, 0});
-  const long steps = validation::run_to_steady(fluid, 0, 0, n_along > 2 ? 1e-10 : 1e-11, 400000, 1000);
-  auto parabola = [&](int z) {
-    const double zp = z + 0.5;
-    return f / (2.0 * nu) * (H * zp - zp * zp);
-  };
-  const double slip = u_max * (16 * bounce_back_lambda(model, tau, magic) - 3) / (3.0 * H * H);
-  const double err = validation::relative_l2(fluid, 0, 0, parabola);
-  const double discrete =
-      validation::relative_l2(fluid, 0, 0, [&](int z) { return parabola(z) + slip; });
-  std::vector<double> u;
-  for (int z = 0; z < H; ++z) u.push_back(fluid.moments(0, 0, z).u[0]);
-  return {err, discrete, clock.seconds(), steps, u};
+  const validation::poiseuille::SteadyCriterion stop{n_along > 2 ? 1e-10 : 1e-11, 1000};
+  return validation::poiseuille::run(model, n_along, H, tau, u_max, magic, stop);
 }
 
 }  // namespace

@@ -20,6 +20,12 @@ inline double exact(double z, double t, double A, double w, double nu, double D)
   return std::imag(U * std::exp(cd(0, w * t)));
 }
 
+// The exact WSS of the full channel of width D, tau_w = Im[C e^{i w t}]: C = nu U'(0).
+inline cd exact_wss(double A, double w, double nu, double D) {
+  const cd k = std::sqrt(cd(0, w / nu));
+  return nu * A * k * std::tanh(k * (0.5 * D)) / cd(0, w);
+}
+
 struct Result {
   double error = 0, seconds = 0;
   double wss_amplitude_error = 0;  // |R - |C|| / |C|
@@ -28,15 +34,26 @@ struct Result {
   long steps = 0;
 };
 
+// The channel's parameters: no cilium, Womersley number `womersley`, N = n cells per L.
+struct Parameters {
+  cilium::PhysicalParameters physical;
+  cilium::Resolution resolution;
+};
+inline Parameters parameters(int n, double womersley, lbm::Collision collision, bool magic, double tau) {
+  Parameters c;
+  c.physical.with_cilium = false;
+  c.physical.womersley = womersley;
+  c.resolution.cells_per_length = n;
+  c.resolution.tau = tau;
+  c.resolution.collision = collision;
+  c.resolution.mrt_magic = magic;
+  return c;
+}
+
 inline Result run(int n, double womersley, lbm::Collision collision, bool magic, double tau = 2.0) {
-  cilium::PhysicalParameters p;
-  p.with_cilium = false;
-  p.womersley = womersley;
-  cilium::Resolution r;
-  r.cells_per_length = n;
-  r.tau = tau;
-  r.collision = collision;
-  r.mrt_magic = magic;
+  const Parameters c = parameters(n, womersley, collision, magic, tau);
+  const cilium::PhysicalParameters& p = c.physical;
+  const cilium::Resolution& r = c.resolution;
   cilium::CiliumChannel ch(p, r);
   const auto& s = ch.setup();
   const double nu = s.units.lattice_viscosity(), D = 2.0 * s.extent.nz, w = 2 * std::numbers::pi / s.period;
@@ -61,8 +78,7 @@ inline Result run(int n, double womersley, lbm::Collision collision, bool magic,
     wss_sin += 2.0 / phases * wss * std::sin(w * t);
     wss_cos += 2.0 / phases * wss * std::cos(w * t);
   }
-  const cd k = std::sqrt(cd(0, w / nu));
-  const cd C = nu * s.drive_amplitude * k * std::tanh(k * (0.5 * D)) / cd(0, w);
+  const cd C = exact_wss(s.drive_amplitude, w, nu, D);
   const double amplitude = std::hypot(wss_sin, wss_cos), phase = std::atan2(wss_cos, wss_sin);
   const double deg = 180 / std::numbers::pi;
   Result res;

@@ -1,0 +1,2 @@
+biofsi_validation_case(square_duct LIBS biofsi_flow QUICK_TIMEOUT 120)
+target_include_directories(validate_square_duct PRIVATE ${PROJECT_SOURCE_DIR}/validation/poiseuille)
