@@ -20,13 +20,11 @@
 //          N,tau,nz,period,drive_amplitude,nu,wss_abs,wss_arg (the lattice Palabos rebuilds).
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "accuracy_options.hpp"
 #include "duct_case.hpp"
 #include "poiseuille_case.hpp"
 #include "womersley_case.hpp"
@@ -50,26 +48,7 @@ struct Point {
   long cell_updates;
 };
 
-[[noreturn]] void bad(const std::string& key, const std::string& value, const std::string& allowed) {
-  std::fprintf(stderr, "biofsi_bench_accuracy: %s = %s is out of range; allowed: %s\n", key.c_str(),
-               value.c_str(), allowed.c_str());
-  std::exit(2);
-}
-
-template <class T>
-std::vector<T> parse_list(const std::string& key, const std::string& text, double lo, double hi) {
-  std::vector<T> items;
-  std::istringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end != '\0' || !(v >= lo && v <= hi))
-      bad(key, item, std::to_string(lo) + " .. " + std::to_string(hi));
-    items.push_back(T(v));
-  }
-  if (items.empty()) bad(key, text, "a comma list");
-  return items;
-}
+const bench::OptionErrors errors{"biofsi_bench_accuracy", true};
 
 Options parse(int argc, char** argv) {
   Options o;
@@ -79,31 +58,26 @@ Options parse(int argc, char** argv) {
       o.describe = true;
       continue;
     }
-    if (i + 1 >= argc) bad(key, "(missing)", "a value");
+    if (i + 1 >= argc) errors.bad(key, "(missing)", "a value");
     const std::string value = argv[++i];
     if (key == "--problem") {
-      if (value != "poiseuille" && value != "duct" && value != "womersley") bad(key, value, "poiseuille, duct, womersley");
-      o.problem = value;
+      o.problem = bench::parse_problem(errors, value);
     } else if (key == "--models") {
-      o.models.clear();
-      std::istringstream in(value);
-      for (std::string m; std::getline(in, m, ',');) {
-        if (m != "bgk" && m != "mrt_thesis" && m != "mrt_magic") bad(key, m, "bgk, mrt_thesis, mrt_magic");
-        o.models.push_back(m);
-      }
+      o.models = bench::parse_names(errors, key, value, "bgk,mrt_thesis,mrt_magic");
     } else if (key == "--taus") {
-      o.taus = parse_list<double>(key, value, 0.51, 10);
+      o.taus = bench::parse_numbers(errors, key, value, 0.51, 10);
     } else if (key == "--sizes") {
-      o.sizes = parse_list<int>(key, value, 4, 512);
+      o.sizes.clear();
+      for (double v : bench::parse_numbers(errors, key, value, 4, 512)) o.sizes.push_back(int(v));
     } else if (key == "--tolerance") {
-      o.tolerance = parse_list<double>(key, value, 1e-15, 1e-3).front();
+      o.tolerance = bench::parse_numbers(errors, key, value, 1e-15, 1e-3).front();
     } else if (key == "--threads") {
-      o.threads = parse_list<int>(key, value, 1, 1024).front();
+      o.threads = int(bench::parse_numbers(errors, key, value, 1, 1024).front());
     } else {
-      bad("option", key, "--problem, --models, --taus, --sizes, --tolerance, --threads, --describe");
+      errors.bad("option", key, "--problem, --models, --taus, --sizes, --tolerance, --threads, --describe");
     }
   }
-  if (o.problem.empty()) bad("--problem", "(missing)", "poiseuille, duct, womersley");
+  if (o.problem.empty()) errors.bad("--problem", "(missing)", "poiseuille, duct, womersley");
   return o;
 }
 

@@ -39,7 +39,8 @@ target_link_libraries(biofsi_bench_palabos PRIVATE ${PALABOS_LIBRARY} ${TINYXML_
 # biofsi_bench_accuracy; includes the duct series (validation/square_duct/duct_exact.hpp).
 add_executable(biofsi_bench_palabos_accuracy accuracy.cpp)
 target_include_directories(biofsi_bench_palabos_accuracy SYSTEM PRIVATE ${PALABOS_INCLUDE_DIR})
-target_include_directories(biofsi_bench_palabos_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/validation/square_duct)
+target_include_directories(biofsi_bench_palabos_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/validation/square_duct
+                                                                ${PROJECT_SOURCE_DIR}/validation/bench)
 target_compile_definitions(biofsi_bench_palabos_accuracy PRIVATE PLB_MPI_PARALLEL PLB_USE_POSIX)
 target_link_libraries(biofsi_bench_palabos_accuracy PRIVATE ${PALABOS_LIBRARY} ${TINYXML_LIBRARY}
                                                             MPI::MPI_CXX Eigen3::Eigen)

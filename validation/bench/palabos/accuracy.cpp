@@ -43,10 +43,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "accuracy_options.hpp"
 #include "duct_exact.hpp"
 
 namespace {
@@ -75,50 +75,34 @@ struct Point {
   long cell_updates;
 };
 
-[[noreturn]] void bad(const std::string& key, const std::string& value, const std::string& allowed) {
-  if (plb::global::mpi().isMainProcessor())
-    std::fprintf(stderr, "biofsi_bench_palabos_accuracy: %s = %s is out of range; allowed: %s\n", key.c_str(),
-                 value.c_str(), allowed.c_str());
-  std::exit(2);
+// One line from the first rank only.
+biofsi::bench::OptionErrors option_errors() {
+  return {"biofsi_bench_palabos_accuracy", plb::global::mpi().isMainProcessor()};
 }
 
-std::vector<double> parse_list(const std::string& key, const std::string& text, double lo, double hi) {
-  std::vector<double> items;
-  std::istringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end != '\0' || !(v >= lo && v <= hi))
-      bad(key, item, std::to_string(lo) + " .. " + std::to_string(hi));
-    items.push_back(v);
-  }
-  if (items.empty()) bad(key, text, "a comma list");
-  return items;
+[[noreturn]] void bad(const std::string& key, const std::string& value, const std::string& allowed) {
+  option_errors().bad(key, value, allowed);
 }
 
 Options parse(int argc, char** argv) {
+  namespace bench = biofsi::bench;
+  const bench::OptionErrors errors = option_errors();
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
     if (i + 1 >= argc) bad(key, "(missing)", "a value");
     const std::string value = argv[++i];
     if (key == "--problem") {
-      if (value != "poiseuille" && value != "duct" && value != "womersley") bad(key, value, "poiseuille, duct, womersley");
-      o.problem = value;
+      o.problem = bench::parse_problem(errors, value);
     } else if (key == "--models") {
-      o.models.clear();
-      std::istringstream in(value);
-      for (std::string m; std::getline(in, m, ',');) {
-        if (m != "bgk" && m != "mrt") bad(key, m, "bgk, mrt");
-        o.models.push_back(m);
-      }
+      o.models = bench::parse_names(errors, key, value, "bgk,mrt");
     } else if (key == "--taus") {
-      o.taus = parse_list(key, value, 0.51, 10);
+      o.taus = bench::parse_numbers(errors, key, value, 0.51, 10);
     } else if (key == "--sizes") {
       o.sizes.clear();
-      for (double v : parse_list(key, value, 4, 512)) o.sizes.push_back(int(v));
+      for (double v : bench::parse_numbers(errors, key, value, 4, 512)) o.sizes.push_back(int(v));
     } else if (key == "--tolerance") {
-      o.tolerance = parse_list(key, value, 1e-15, 1e-3).front();
+      o.tolerance = bench::parse_numbers(errors, key, value, 1e-15, 1e-3).front();
     } else if (key == "--lattice") {
       o.lattice_file = value;
     } else {
