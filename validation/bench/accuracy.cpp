@@ -33,12 +33,7 @@ using namespace biofsi;
 
 namespace {
 
-struct Options {
-  std::string problem;
-  std::vector<std::string> models{"bgk", "mrt_thesis", "mrt_magic"};
-  std::vector<double> taus{0.6, 0.9, 1.5, 3.0};
-  std::vector<int> sizes{8, 16, 32};
-  double tolerance = 1e-9;
+struct Options : bench::Sweep {
   int threads = 1;
   bool describe = false;
 };
@@ -52,6 +47,7 @@ const bench::OptionErrors errors{"biofsi_bench_accuracy", true};
 
 Options parse(int argc, char** argv) {
   Options o;
+  o.models = {"bgk", "mrt_thesis", "mrt_magic"};
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
     if (key == "--describe") {
@@ -60,22 +56,10 @@ Options parse(int argc, char** argv) {
     }
     if (i + 1 >= argc) errors.bad(key, "(missing)", "a value");
     const std::string value = argv[++i];
-    if (key == "--problem") {
-      o.problem = bench::parse_problem(errors, value);
-    } else if (key == "--models") {
-      o.models = bench::parse_names(errors, key, value, "bgk,mrt_thesis,mrt_magic");
-    } else if (key == "--taus") {
-      o.taus = bench::parse_numbers(errors, key, value, 0.51, 10);
-    } else if (key == "--sizes") {
-      o.sizes.clear();
-      for (double v : bench::parse_numbers(errors, key, value, 4, 512)) o.sizes.push_back(int(v));
-    } else if (key == "--tolerance") {
-      o.tolerance = bench::parse_numbers(errors, key, value, 1e-15, 1e-3).front();
-    } else if (key == "--threads") {
-      o.threads = int(bench::parse_numbers(errors, key, value, 1, 1024).front());
-    } else {
+    if (bench::parse_sweep_option(errors, key, value, "bgk,mrt_thesis,mrt_magic", o)) continue;
+    if (key != "--threads")
       errors.bad("option", key, "--problem, --models, --taus, --sizes, --tolerance, --threads, --describe");
-    }
+    o.threads = int(bench::parse_numbers(errors, key, value, 1, 1024).front());
   }
   if (o.problem.empty()) errors.bad("--problem", "(missing)", "poiseuille, duct, womersley");
   return o;

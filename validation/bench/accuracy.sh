@@ -11,7 +11,7 @@
 #   accuracy_orders.csv.
 # Environment (optional):
 #   ACCURACY_FULL=1            the full sweep (poiseuille H = 8..128, duct 8..64, Womersley
-#                              N = 5..40: hours on 2 cores); the default (~35 min on 2 busy
+#                              N = 5..40: hours on 2 cores); the default (45 min on 2 busy
 #                              cores) stops at H = 64, 24 and N = 10 (N: multiples of 5)
 #   ACCURACY_SIZES_POISEUILLE, ACCURACY_SIZES_DUCT, ACCURACY_SIZES_WOMERSLEY  comma lists
 #   ACCURACY_TAUS (0.6,0.9,1.5,3), ACCURACY_THREADS ("1 2"), ACCURACY_TOLERANCE (1e-9),

@@ -51,9 +51,34 @@ inline std::vector<std::string> parse_names(const OptionErrors& errors, const st
   return items;
 }
 
-// The problems both programs run.
-inline std::string parse_problem(const OptionErrors& errors, const std::string& text) {
-  return parse_names(errors, "--problem", text, "poiseuille,duct,womersley").front();
+// What both programs sweep over.
+struct Sweep {
+  std::string problem;
+  std::vector<std::string> models;
+  std::vector<double> taus{0.6, 0.9, 1.5, 3.0};
+  std::vector<int> sizes{8, 16, 32};
+  double tolerance = 1e-9;  // of the steady criterion
+};
+
+// Parses one of the sweep's options (models: the program's comma list of model names);
+// returns false when `key` is not one of them.
+inline bool parse_sweep_option(const OptionErrors& errors, const std::string& key, const std::string& value,
+                               const std::string& models, Sweep& sweep) {
+  if (key == "--problem") {
+    sweep.problem = parse_names(errors, key, value, "poiseuille,duct,womersley").front();
+  } else if (key == "--models") {
+    sweep.models = parse_names(errors, key, value, models);
+  } else if (key == "--taus") {
+    sweep.taus = parse_numbers(errors, key, value, 0.51, 10);
+  } else if (key == "--sizes") {
+    sweep.sizes.clear();
+    for (double v : parse_numbers(errors, key, value, 4, 512)) sweep.sizes.push_back(int(v));
+  } else if (key == "--tolerance") {
+    sweep.tolerance = parse_numbers(errors, key, value, 1e-15, 1e-3).front();
+  } else {
+    return false;
+  }
+  return true;
 }
 
 }  // namespace biofsi::bench

@@ -56,12 +56,8 @@ using plb::plint;
 using plb::descriptors::ForcedD3Q19Descriptor;
 using plb::descriptors::ForcedMRTD3Q19Descriptor;
 
-struct Options {
-  std::string problem, lattice_file;
-  std::vector<std::string> models{"bgk", "mrt"};
-  std::vector<double> taus{0.6, 0.9, 1.5, 3.0};
-  std::vector<int> sizes{8, 16, 32};
-  double tolerance = 1e-9;
+struct Options : biofsi::bench::Sweep {
+  std::string lattice_file;
 };
 
 // One line of `biofsi_bench_accuracy --describe`.
@@ -88,26 +84,14 @@ Options parse(int argc, char** argv) {
   namespace bench = biofsi::bench;
   const bench::OptionErrors errors = option_errors();
   Options o;
+  o.models = {"bgk", "mrt"};
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
     if (i + 1 >= argc) bad(key, "(missing)", "a value");
     const std::string value = argv[++i];
-    if (key == "--problem") {
-      o.problem = bench::parse_problem(errors, value);
-    } else if (key == "--models") {
-      o.models = bench::parse_names(errors, key, value, "bgk,mrt");
-    } else if (key == "--taus") {
-      o.taus = bench::parse_numbers(errors, key, value, 0.51, 10);
-    } else if (key == "--sizes") {
-      o.sizes.clear();
-      for (double v : bench::parse_numbers(errors, key, value, 4, 512)) o.sizes.push_back(int(v));
-    } else if (key == "--tolerance") {
-      o.tolerance = bench::parse_numbers(errors, key, value, 1e-15, 1e-3).front();
-    } else if (key == "--lattice") {
-      o.lattice_file = value;
-    } else {
-      bad("option", key, "--problem, --models, --taus, --sizes, --tolerance, --lattice");
-    }
+    if (bench::parse_sweep_option(errors, key, value, "bgk,mrt", o)) continue;
+    if (key != "--lattice") bad("option", key, "--problem, --models, --taus, --sizes, --tolerance, --lattice");
+    o.lattice_file = value;
   }
   if (o.problem.empty()) bad("--problem", "(missing)", "poiseuille, duct, womersley");
   if (o.problem == "womersley" && o.lattice_file.empty()) bad("--lattice", "(missing)", "a --describe table");
