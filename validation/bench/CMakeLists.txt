@@ -1,6 +1,7 @@
 # `make bench`: biofsi's lattice Boltzmann kernels against a
-# memory-bandwidth roofline and against Palabos 1.5. No CTest tests live here:
-# the programs measure; validation/bench/run.sh runs them all and reports.
+# memory-bandwidth roofline and against Palabos 1.5. The programs measure and have no CTest
+# tests (one unit test checks the accuracy-cost tables' logic, below); validation/bench/run.sh
+# runs them all and reports.
 
 # STREAM-style copy/triad bandwidth: the roofline every MLUPS figure is divided by.
 add_executable(biofsi_bench_stream stream.cpp)
@@ -35,3 +36,8 @@ target_include_directories(biofsi_bench_accuracy PRIVATE
   ${PROJECT_SOURCE_DIR}/validation/poiseuille ${PROJECT_SOURCE_DIR}/validation/square_duct
   ${PROJECT_SOURCE_DIR}/validation/womersley)
 target_link_libraries(biofsi_bench_accuracy PRIVATE biofsi_cilium biofsi_validation_harness)
+
+# The front, best-point, ratio and order logic of its figures and tables, on hand-made points.
+add_test(NAME unit.accuracy_cost
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/paper-figures/test_accuracy_cost.py)
+set_tests_properties(unit.accuracy_cost PROPERTIES LABELS unit TIMEOUT 60)
