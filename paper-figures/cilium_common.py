@@ -47,7 +47,7 @@ def read_cases_list(chapter):
 
 
 def read_summary(path):
-    """summary.csv is 'value,quantity' (value first)."""
+    """summary.csv: one named value per row, 'quantity,value' (read by column name)."""
     values = {}
     with open(path) as f:
         for row in csv.DictReader(f):

@@ -9,7 +9,7 @@
 //   series.csv    every sample of every cycle (drive, cilium measures, WSS)
 //   profiles.csv  cilium snapshots of the recorded cycle (Fig. 4.2, 4.3)
 //   osi.csv       OSI (eq. 105) and mean WSS on the bottom wall over it (Fig. 4.12)
-//   summary.csv   value,quantity: ranges, means, phase lags, WSS decrease, ...
+//   summary.csv   quantity,value: ranges, means, phase lags, WSS decrease, ...
 //   fields/       flow (velocity, vorticity, Q) and cilium VTK snapshots of the recorded
 //                 cycle at fields_per_period phases (Fig. 4.7-4.9; cilium/field_snapshots.hpp)
 //   checkpoint/   the state after the last whole cycle (see StudyControl::resume)

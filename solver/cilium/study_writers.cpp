@@ -48,7 +48,7 @@ void write_osi(const std::filesystem::path& file, const Cycle& c, int nx, int ny
 }
 
 void write_summary(const std::filesystem::path& file, const std::map<std::string, double>& values) {
-  io::CsvWriter summary(file, {"value"}, {"quantity"});
+  io::CsvWriter summary(file, {"value"}, {"quantity"}, io::CsvMode::truncate, io::CsvOrder::texts_first);
   for (const auto& [key, value] : values) {
     const std::string name[] = {key};
     const double val[] = {value};

@@ -33,7 +33,7 @@ private:
 void write_profiles(const std::filesystem::path& file, const Cycle& c, double L);
 // osi.csv: OSI and the mean wall shear stress of every bottom-wall node over the recorded cycle.
 void write_osi(const std::filesystem::path& file, const Cycle& c, int nx, int ny, double stress_scale);
-// summary.csv: value,quantity rows in the order of the names.
+// summary.csv: quantity,value rows in the order of the names.
 void write_summary(const std::filesystem::path& file, const std::map<std::string, double>& values);
 
 }  // namespace biofsi::cilium

@@ -1,5 +1,6 @@
 #include "io/csv_writer.hpp"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -8,10 +9,12 @@
 namespace biofsi::io {
 namespace {
 
-std::string header_line(const std::vector<std::string>& numeric, const std::vector<std::string>& text) {
+std::string header_line(const std::vector<std::string>& numeric, const std::vector<std::string>& text,
+                        CsvOrder order) {
   std::set<std::string> seen;
   std::string line;
-  for (const auto* names : {&numeric, &text})
+  const bool texts_first = order == CsvOrder::texts_first;
+  for (const auto* names : {texts_first ? &text : &numeric, texts_first ? &numeric : &text})
     for (const auto& name : *names) {
       if (name.empty() || name.find_first_of(",\"\r\n") != std::string::npos)
         throw std::invalid_argument("csv column name '" + name + "' is empty or holds ',', '\"' or a line break");
@@ -43,9 +46,9 @@ std::string existing_header(const std::filesystem::path& file) {
 }  // namespace
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string> numeric_columns,
-                     std::vector<std::string> text_columns, CsvMode mode)
-    : file_(file), numeric_count_(numeric_columns.size()), text_count_(text_columns.size()) {
-  const std::string header = header_line(numeric_columns, text_columns);
+                     std::vector<std::string> text_columns, CsvMode mode, CsvOrder order)
+    : file_(file), numeric_count_(numeric_columns.size()), text_count_(text_columns.size()), order_(order) {
+  const std::string header = header_line(numeric_columns, text_columns, order);
   const std::string old = mode == CsvMode::append ? existing_header(file) : "";
   if (!old.empty() && old != header)
     throw std::runtime_error("cannot append to " + file.string() + ": its header '" + old + "' differs from '" +
@@ -60,14 +63,15 @@ void CsvWriter::row(std::span<const double> values, std::span<const std::string>
     throw std::invalid_argument("csv row for " + file_.string() + " has " + std::to_string(values.size()) +
                                 " numbers and " + std::to_string(texts.size()) + " texts, expected " +
                                 std::to_string(numeric_count_) + " and " + std::to_string(text_count_));
+  std::vector<std::string> fields;
+  for (const double x : values) fields.push_back(core::csv_number(x));
+  for (const auto& t : texts) fields.push_back(quoted(t));
+  if (order_ == CsvOrder::texts_first)
+    std::rotate(fields.begin(), fields.begin() + std::ptrdiff_t(values.size()), fields.end());
   std::string line;
-  for (const double x : values) {
-    if (!line.empty()) line += ',';
-    line += core::csv_number(x);
-  }
-  for (const auto& t : texts) {
-    if (!line.empty()) line += ',';
-    line += quoted(t);
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    if (k > 0) line.append(1, ',');  // by position: an empty text is still a field
+    line.append(fields[k]);
   }
   out_ << line << '\n' << std::flush;
   if (!out_) throw std::runtime_error("cannot write to " + file_.string());

@@ -21,14 +21,19 @@ enum class CsvMode {
   append,    // add rows to an existing file with the same header (resume); new file if none
 };
 
+// Where the text columns go: after the numbers (a time series with an event name), or first
+// (a table of named values, `quantity,value`, read as a list of labels).
+enum class CsvOrder { numbers_first, texts_first };
+
 class CsvWriter {
  public:
-  // Columns: the numeric ones first, then the text ones (e.g. an event name).
+  // Columns: the numeric ones, then the text ones (e.g. an event name), or the reverse.
   // Names must be unique and free of ',', '"' and line breaks
   // (std::invalid_argument). Appending to a file whose header differs is a
   // std::runtime_error naming both headers.
   CsvWriter(const std::filesystem::path& file, std::vector<std::string> numeric_columns,
-            std::vector<std::string> text_columns = {}, CsvMode mode = CsvMode::truncate);
+            std::vector<std::string> text_columns = {}, CsvMode mode = CsvMode::truncate,
+            CsvOrder order = CsvOrder::numbers_first);
 
   // One row; the counts must match the columns (std::invalid_argument).
   // Non-finite numbers are written as nan / inf / -inf. Texts are quoted when
@@ -42,6 +47,7 @@ class CsvWriter {
  private:
   std::filesystem::path file_;
   std::size_t numeric_count_, text_count_;
+  CsvOrder order_;
   std::ofstream out_;
   std::size_t rows_ = 0;
 };

@@ -134,7 +134,7 @@ group_cilium() {
   if "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id warm --set fluid.tau=1.5 \
        --from "$results/smoke/whole" >"$work/out" 2>"$work/err" &&
      grep -q '"status": "finished"' "$results/smoke/warm/run.json" &&
-     grep -q '^[1-9][0-9]*,warm_start_from_cells_per_length$' "$results/smoke/warm/summary.csv"; then
+     grep -q '^warm_start_from_cells_per_length,[1-9][0-9]*$' "$results/smoke/warm/summary.csv"; then
     pass "cilium warm start"
   else fail "cilium warm start: $(tail -c 300 "$work/err")"; fi
   # --plan: the size and cost in one line, exit 0, no run folder.

@@ -52,6 +52,18 @@ TEST(CsvWriter, EveryRowIsOnDiskBeforeTheWriterCloses) {
   EXPECT_EQ(testing::read_text(dir / "series.csv"), "step,energy\n1,0.5\n2,nan\n");
 }
 
+TEST(CsvWriter, TextsFirstPutsTheLabelBeforeItsValue) {
+  TempDir dir;
+  const auto file = dir / "summary.csv";
+  {
+    CsvWriter csv(file, {"value"}, {"quantity"}, CsvMode::truncate, CsvOrder::texts_first);
+    const double v[] = {0.25};
+    const std::string q[] = {"tip, max"};
+    csv.row(v, q);
+  }
+  EXPECT_EQ(testing::read_text(file), "quantity,value\n\"tip, max\",0.25\n");
+}
+
 TEST(CsvWriter, AppendKeepsOldRowsAndChecksTheHeader) {
   TempDir dir;
   const auto file = dir / "series.csv";

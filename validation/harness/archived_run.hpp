@@ -30,7 +30,7 @@ inline cilium::StudyControl archived_run_control() {
   return control;
 }
 
-// summary.csv of a cilium run (value,quantity) as a map.
+// summary.csv of a cilium run (quantity,value; read by name, so either order) as a map.
 inline std::map<std::string, double> read_summary(const std::filesystem::path& file) {
   ::io::CSVReader<2, ::io::trim_chars<' '>, ::io::double_quote_escape<',', '"'>> in(file.string());
   in.read_header(::io::ignore_extra_column, "value", "quantity");
