@@ -46,6 +46,6 @@ if(app_sources)
   add_executable(biofsi ${app_sources} ${revision_source})
   add_dependencies(biofsi biofsi_git_revision)
   target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_boundary biofsi_cilium biofsi_core biofsi_ctc biofsi_dpd
-                                     biofsi_flow biofsi_io biofsi_lbm biofsi_units)
+                                     biofsi_flow biofsi_io biofsi_lattice biofsi_lbm biofsi_units)
   target_compile_definitions(biofsi PRIVATE BIOFSI_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 endif()

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "app/fluid_scene.hpp"
+#include "lattice/d3q19.hpp"
 #include "core/format.hpp"
 #include "units/cost.hpp"
 
@@ -128,7 +129,7 @@ void check_output_cells(const io::Scene& scene, const FluidCase& c) {
 }
 
 void check_speed(const io::Scene& scene, const std::string& key, const std::array<double, 3>& u) {
-  const double mach = std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * 3.0);  // |u| / c_s, c_s^2 = 1/3
+  const double mach = lattice::mach_number(std::hypot(u[0], u[1], u[2]));
   if (mach > max_prescribed_mach)
     scene.fail(key, "has the Mach number |u|/c_s = " + core::short_number(mach) + ", above " +
                         core::short_number(max_prescribed_mach) +

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "app/cilium_checks.hpp"
 #include "app/cilium_scene.hpp"
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
@@ -58,6 +59,7 @@ int cilium_command(const CommandLine& cl) {
   c.control.resume = cl.resume.has_value();
   if (cl.from) c.control.warm_start = warm_start_source(*cl.from, scene);
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
+  check_cilium_run(scene, c, s);
   // Both channels' cells (the reference: one nz-cell column) times the steps of a period.
   const double per_period = double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period;
   fmt::print("biofsi cilium: {} x {} x {} cells, tau {:.3g}, dx {:.3g} m, dt {:.3g} s, {:.0f} steps per period,"

@@ -3,6 +3,7 @@
 // The ordering follows the columns of the MRT matrix M printed in the thesis
 // (after eq. 22), so that M below is exactly the thesis matrix: rest, the six
 // faces (+x,-x,+y,-y,+z,-z), then the xy, xz and yz diagonals.
+#include <cmath>
 #include <array>
 #include <cstddef>
 
@@ -14,6 +15,8 @@ inline constexpr double cs2 = 1.0 / 3.0;  // speed of sound squared, c_s^2 = c^2
 // Eq. 11 in lattice units (dx = dt = 1): nu = (tau - 1/2) c_s^2, and tau from nu.
 constexpr double viscosity_of_tau(double tau) { return (tau - 0.5) * cs2; }
 constexpr double tau_of_viscosity(double nu) { return 0.5 + nu / cs2; }
+// Mach number of a lattice speed, Ma = |u| / c_s: compressibility errors grow like Ma^2.
+inline double mach_number(double speed) { return speed / std::sqrt(cs2); }
 
 inline constexpr std::array<std::array<int, 3>, Q> c = {{
     {0, 0, 0},                                                   // 0

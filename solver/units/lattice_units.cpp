@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/format.hpp"
+#include "lattice/d3q19.hpp"
 
 namespace biofsi::units {
 namespace {
@@ -50,6 +51,6 @@ double LatticeUnits::scale(Dimension d) const {
   return std::pow(dx_, d.length) * std::pow(dt_, d.time) * std::pow(rho_ * dx_ * dx_ * dx_, d.mass);
 }
 
-double LatticeUnits::mach(double velocity) const { return to_lattice(velocity, dim::velocity) / std::sqrt(cs2); }
+double LatticeUnits::mach(double velocity) const { return lattice::mach_number(to_lattice(velocity, dim::velocity)); }
 
 }  // namespace biofsi::units

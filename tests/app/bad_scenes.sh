@@ -91,6 +91,15 @@ group_cilium() {
   expect_bad cilium_fractional_width "W_d = 9.6 cells is not a whole number" cilium "$c/fractional_width.ini"
   expect_bad cilium_fields_per_period "fields_per_period = 3 must be 0 or divide samples_per_period = 20" \
     cilium "$c/smoke.ini" --set run.fields_per_period=3
+  # The pre-flight: a drive whose lattice Mach number is far above the bound, and the finest
+  # allowed lattice (4e10 bytes), refused before the run folder exists on a machine with less
+  # memory than that (checked only there: elsewhere it would start the run).
+  expect_bad cilium_mach "Mach u0/c_s = 0.866, above 0.1 at resolution.cells_per_length = 5" \
+    cilium "$c/smoke.ini" --set flow.reynolds_peak=20
+  if (( $(awk '/^MemTotal/ { print int($2 / 1e6) }' /proc/meminfo) < 39 )); then
+    expect_bad cilium_memory "'resolution.cells_per_length' = '400' is too fine for this machine: domain 800x320x800 cells" \
+      cilium "$c/smoke.ini" --set resolution.cells_per_length=400
+  fi
   local results="$work/cilium"
   if ! "$biofsi" cilium "$c/smoke.ini" --results "$results" --run-id smoke >"$work/out" 2>"$work/err"; then
     fail "cilium smoke: exit $? ($(tail -c 300 "$work/err"))"; return
