@@ -42,20 +42,9 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 }
 
 MembraneSurface::MembraneSurface(const membrane::TriangleMesh& mesh, double reach)
-    : triangles_(mesh.triangles()), reach_(reach) {
+    : triangles_(mesh.triangles()), reach_(reach), grid_(reach > 0 ? reach : 1.0) {
   if (!(reach > 0)) throw std::invalid_argument("MembraneSurface: reach must be > 0");
   update(mesh.vertices(), Eigen::Matrix3Xd::Zero(3, mesh.vertex_count()));
-}
-
-MembraneSurface::Cell MembraneSurface::cell_of(const Vec3& x) const {
-  return {static_cast<long>(std::floor(x.x() / reach_)), static_cast<long>(std::floor(x.y() / reach_)),
-          static_cast<long>(std::floor(x.z() / reach_))};
-}
-
-// 21 bits per axis, offset so that negative cells map to distinct keys.
-std::uint64_t MembraneSurface::key(const Cell& c) {
-  const auto k = [](long i) { return static_cast<std::uint64_t>(i + (1L << 20)) & 0x1FFFFF; };
-  return (k(c[0]) << 42) | (k(c[1]) << 21) | k(c[2]);
 }
 
 void MembraneSurface::update(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v) {
@@ -64,39 +53,32 @@ void MembraneSurface::update(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& 
   const Eigen::VectorXd r = (x.colwise() - centroid_).colwise().norm();
   inner_ = r.minCoeff(), outer_ = r.maxCoeff();
   vertex_normal_.setZero(3, x.cols());
-  buckets_.clear();
-  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
+  std::vector<Vec3> lower(triangles_.size()), upper(triangles_.size());
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
     const auto& tri = triangles_[t];
     const Vec3 a = x.col(tri[0]), b = x.col(tri[1]), c = x.col(tri[2]);
     const Vec3 area_vector = (b - a).cross(c - a);  // area-weighted normal
     for (int k : tri) vertex_normal_.col(k) += area_vector;
-    const Cell lo = cell_of(a.cwiseMin(b).cwiseMin(c)), hi = cell_of(a.cwiseMax(b).cwiseMax(c));
-    for (long i = lo[0]; i <= hi[0]; ++i)
-      for (long j = lo[1]; j <= hi[1]; ++j)
-        for (long k = lo[2]; k <= hi[2]; ++k) buckets_.emplace_back(key({i, j, k}), t);
+    lower[t] = a.cwiseMin(b).cwiseMin(c), upper[t] = a.cwiseMax(b).cwiseMax(c);
   }
   vertex_normal_.colwise().normalize();
-  std::sort(buckets_.begin(), buckets_.end());
+  grid_.build(lower, upper);
+  centroid_inside_ = odd_crossings(centroid_);
 }
 
 bool MembraneSurface::nearest(const Vec3& x, SurfacePoint& out) const {
-  const Cell home = cell_of(x);
+  thread_local std::vector<int> candidates;
+  grid_.overlapping(x.array() - reach_, x.array() + reach_, candidates);
   double best = reach_ * reach_;
   int best_triangle = -1;
   Vec3 best_point, best_weights;
-  for (long i = home[0] - 1; i <= home[0] + 1; ++i)
-    for (long j = home[1] - 1; j <= home[1] + 1; ++j)
-      for (long k = home[2] - 1; k <= home[2] + 1; ++k) {
-        const std::uint64_t cell = key({i, j, k});
-        auto it = std::lower_bound(buckets_.begin(), buckets_.end(), std::make_pair(cell, -1));
-        for (; it != buckets_.end() && it->first == cell; ++it) {
-          const auto& tri = triangles_[it->second];
-          Vec3 w;
-          const Vec3 p = closest_point_on_triangle(x, x_.col(tri[0]), x_.col(tri[1]), x_.col(tri[2]), w);
-          const double d2 = (x - p).squaredNorm();
-          if (d2 < best) best = d2, best_triangle = it->second, best_point = p, best_weights = w;
-        }
-      }
+  for (int t : candidates) {
+    const auto& tri = triangles_[t];
+    Vec3 w;
+    const Vec3 p = closest_point_on_triangle(x, x_.col(tri[0]), x_.col(tri[1]), x_.col(tri[2]), w);
+    const double d2 = (x - p).squaredNorm();
+    if (d2 < best) best = d2, best_triangle = t, best_point = p, best_weights = w;
+  }
   if (best_triangle < 0) return false;
   out = interpolate(best_triangle, x, best_point, best_weights);
   return true;
@@ -117,32 +99,47 @@ SurfacePoint MembraneSurface::interpolate(int triangle, const Vec3& x, const Vec
   return out;
 }
 
-SurfacePoint MembraneSurface::nearest_anywhere(const Vec3& x) const {
-  double best = INFINITY;
-  int best_triangle = 0;
-  Vec3 best_point, best_weights;
-  for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
-    const auto& tri = triangles_[t];
-    Vec3 w;
-    const Vec3 p = closest_point_on_triangle(x, x_.col(tri[0]), x_.col(tri[1]), x_.col(tri[2]), w);
-    const double d2 = (x - p).squaredNorm();
-    if (d2 < best) best = d2, best_triangle = t, best_point = p, best_weights = w;
-  }
-  return interpolate(best_triangle, x, best_point, best_weights);
-}
-
 bool MembraneSurface::near_surface(const Vec3& x) const {
   const double r = (x - centroid_).norm();
   return r > inner_ - reach_ && r < outer_ + reach_;
 }
 
+namespace {
+
+// The sign of the (y, z) edge function of u -> v at p; exactly on the edge, the sign of the
+// edge's direction, which is opposite for the two triangles that share it (consistently
+// oriented), so a ray through an edge counts one of them.
+int edge_sign(const Vec3& p, const Vec3& u, const Vec3& v, double& e) {
+  e = (u.y() - p.y()) * (v.z() - p.z()) - (u.z() - p.z()) * (v.y() - p.y());
+  if (e != 0.0) return e > 0.0 ? 1 : -1;
+  return (v.y() > u.y() || (v.y() == u.y() && v.z() > u.z())) ? 1 : -1;
+}
+
+}  // namespace
+
+bool MembraneSurface::odd_crossings(const Vec3& x) const {
+  thread_local std::vector<int> candidates;
+  const Vec3 far(centroid_.x() + outer_ + reach_, x.y(), x.z());
+  grid_.overlapping(x, x.cwiseMax(far), candidates);
+  bool odd = false;
+  for (int t : candidates) {
+    const auto& tri = triangles_[t];
+    const Vec3 a = x_.col(tri[0]), b = x_.col(tri[1]), c = x_.col(tri[2]);
+    double wa, wb, wc;  // the (y, z) projection's barycentric weights, unnormalised
+    const int sa = edge_sign(x, b, c, wa), sb = edge_sign(x, c, a, wb), sc = edge_sign(x, a, b, wc);
+    if (sa != sb || sb != sc) continue;  // the ray misses the triangle
+    const double sum = wa + wb + wc;
+    if (sum == 0.0) continue;  // seen edge-on
+    if ((wa * a.x() + wb * b.x() + wc * c.x()) / sum > x.x()) odd = !odd;
+  }
+  return odd;
+}
+
 bool MembraneSurface::inside(const Vec3& x) const {
   const double r = (x - centroid_).norm();
-  if (r < inner_ - reach_) return true;
+  if (r < inner_ - reach_) return centroid_inside_;
   if (r > outer_ + reach_) return false;
-  SurfacePoint s;
-  if (!nearest(x, s)) s = nearest_anywhere(x);
-  return s.distance < 0;
+  return odd_crossings(x);
 }
 
 }  // namespace biofsi::ctc

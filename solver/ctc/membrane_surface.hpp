@@ -1,23 +1,23 @@
 #pragma once
-// The cell membrane as the impermeable surface between plasma (outside) and cytoplasm
-// (inside) (thesis section 6.1: "both the blood plasma and cytoplasm are modeled as DPD fluid
-// of the same property", kept apart by the membrane, which no particle may cross;
-// INTERPRETATIONS.md: CTC: membrane particles and the plasma/cytoplasm separation).
+// The cell membrane as the surface between plasma (outside) and cytoplasm (inside) (thesis
+// section 6.1: "both the blood plasma and cytoplasm are modeled as DPD fluid of the same
+// property", kept apart by the membrane, which no particle may cross; INTERPRETATIONS.md:
+// CTC: membrane particles and the plasma/cytoplasm separation). MembraneSweep keeps the
+// particles on their sides; this class answers where a point is.
 //
 // Closest-point queries on the current triangulation: the triangles are bucketed by their
-// bounding boxes into cubic cells of side `reach` (sorted keys, as adhesion::LigandGrid), so
-// a query looks at the 27 cells around the point and finds every triangle closer than
-// `reach`. The side of a point is the sign of (x - p) . n(p), with p the closest surface
-// point and n(p) the vertex normals interpolated with p's barycentric weights: this smooth
-// normal field gives the correct side at edges and corners of a fine, smooth mesh, where the
-// face normal of the closest triangle is ambiguous. Positions are unwrapped (the caller maps
-// a particle to the minimum image near the cell's centroid).
-#include <array>
-#include <cstdint>
+// bounding boxes into cubic cells of side `reach` (TriangleGrid), so a query finds every
+// triangle closer than `reach`. The signed distance takes the side of (x - p) . n(p), with p
+// the closest surface point and n(p) the vertex normals interpolated with p's barycentric
+// weights (a smooth normal field, right at edges and corners of a fine, smooth mesh).
+// Inside or outside is decided exactly, by the parity of the triangles a ray from the point
+// crosses, for any closed triangulation however it is folded. Positions are unwrapped (the
+// caller maps a particle to the minimum image near the cell's centroid).
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "ctc/triangle_grid.hpp"
 #include "membrane/triangle_mesh.hpp"
 
 namespace biofsi::ctc {
@@ -40,12 +40,11 @@ public:
 
   // The closest membrane point within `reach` of x; false when no triangle is that close.
   bool nearest(const Vec3& x, SurfacePoint& out) const;
-  // The closest membrane point at any distance (all triangles: for the rare points of
-  // inside() between the inner and outer radius but further than reach from the surface).
-  SurfacePoint nearest_anywhere(const Vec3& x) const;
-  // Inside the cell: by the side of the nearest membrane point, which is found among the
-  // triangles within reach, else among all of them; a point closer to the centroid than
-  // inner - reach is inside without a search.
+  // Inside the cell: an odd number of triangles crossed by the ray from x along +x (edges
+  // shared by two triangles count for one of them). A point closer to the centroid than the
+  // nearest vertex less reach, or further than the furthest plus reach, needs no ray: the
+  // flat triangles lie within reach of the spheres through their vertices (edges < reach),
+  // so the first ball is on the centroid's side and the second outside.
   bool inside(const Vec3& x) const;
 
   const Vec3& centroid() const { return centroid_; }
@@ -57,9 +56,7 @@ public:
   bool near_surface(const Vec3& x) const;
 
 private:
-  using Cell = std::array<long, 3>;
-  Cell cell_of(const Vec3& x) const;
-  static std::uint64_t key(const Cell& c);
+  bool odd_crossings(const Vec3& x) const;  // the ray parity of inside()
   SurfacePoint interpolate(int triangle, const Vec3& x, const Vec3& point, const Vec3& weights) const;
 
   std::vector<membrane::Triangle> triangles_;
@@ -67,7 +64,8 @@ private:
   Eigen::Matrix3Xd x_, v_, vertex_normal_;
   Vec3 centroid_ = Vec3::Zero();
   double inner_ = 0, outer_ = 0;
-  std::vector<std::pair<std::uint64_t, int>> buckets_;  // (cell key, triangle), sorted
+  bool centroid_inside_ = true;
+  TriangleGrid grid_;
 };
 
 // Closest point on triangle (a, b, c) to p; returns it and its barycentric weights.

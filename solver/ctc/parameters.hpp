@@ -16,10 +16,11 @@
 //  * the membrane vertices are DPD particles of their own type: with plasma and cytoplasm they
 //    interact like fluid (cell.membrane_repulsion = 25, cell.membrane_friction = 4.5: the no-slip
 //    coupling), with each other only through the membrane energy (a = gamma = 0), and plasma and
-//    cytoplasm bounce back off the membrane (MembraneSurface). Measured by the leak count of every
-//    run: 0 for the cell at rest (validate_ctc_cell, tests/ctc/test_system.cpp), the leak rows of
-//    reproductions/chapter6/REPORT.md for the transits. Entry "CTC: membrane particles and the
-//    plasma/cytoplasm separation";
+//    cytoplasm bounce back off the membrane, found by continuous collision of each particle's path
+//    with the moving triangles (MembraneSweep), which cannot miss a crossing. Measured by the leak
+//    count of every run: 0 for the cell at rest (validate_ctc_cell, tests/ctc/test_system.cpp) and
+//    for the hardest archived wall impact rebuilt (tests/ctc/test_impact.cpp). Entry "CTC: membrane
+//    particles and the plasma/cytoplasm separation";
 //  * cell-wall contact: vertex-wall pairs repel with cell.membrane_wall_repulsion a_w = 200
 //    (eight times the fluid's a) and have no dissipative force (cell.membrane_wall_friction = 0:
 //    with the fluid's gamma the wall holds the contact vertices of the sliding cell and tears the

@@ -62,7 +62,8 @@ Eigen::Matrix3Xd wall_ligands(const geometry::Vessel& vessel, const dpd::Box& bo
 
 CtcSystem::CtcSystem(const CtcParameters& parameters)
     : p_(parameters),
-      surface_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter), 1.0) {
+      surface_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter), 1.0),
+      sweep_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter)) {
   p_.validate();
   const geometry::VesselLayout layout = shifted_layout(p_, origin_);
   wall_ = std::make_shared<dpd::VesselWall>(p_.vessel == VesselKind::curved ? geometry::curved_vessel(layout)
@@ -169,31 +170,48 @@ double CtcSystem::cell_force_frequency(const Eigen::Matrix3Xd& wrapped) const {
   return std::sqrt(rows.maxCoeff() / sim_->parameters().mass);
 }
 
-// Plasma that entered the cell or cytoplasm that left it is mirrored through the membrane's
-// tangent plane and bounced back relative to the membrane velocity there.
+// Each plasma and cytoplasm particle's path over the step against the membrane's motion
+// over it (MembraneSweep): the vertices from where they were at the start of the step
+// (unwrapped about anchor_, vertex 0 then) to where they are now.
 void CtcSystem::bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out) {
   const std::vector<std::uint32_t> index = p.index_by_id();
-  surface_.update(unwrapped_vertices(p, index), vertex_columns(p, index, &dpd::Particles::velocity));
   const dpd::Box& box = sim_->box();
-  const Vec3 c = surface_.centroid();
+  Eigen::Matrix3Xd start(3, static_cast<Eigen::Index>(vertex_ids_.size()));
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k)
+    start.col(static_cast<Eigen::Index>(k)) = sim_->step_start_position(index[vertex_ids_[k]]);
+  start = unwrapped(start);
+  Eigen::Matrix3Xd end = vertex_columns(p, index, &dpd::Particles::position);
+  for (Eigen::Index k = 0; k < end.cols(); ++k) end.col(k) = start.col(k) + box.minimum_image(end.col(k) - start.col(k));
+  sweep_.update(start, end, sim_->parameters().dt);
+  const Vec3 c = start.rowwise().mean();
   const long n = static_cast<long>(p.size());
-#pragma omp parallel
+  long contacts = 0, pinned = 0;
+#pragma omp parallel reduction(+ : contacts, pinned)
   {
     std::vector<dpd::Simulation::Bounce> mine;
 #pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) {
       const int type = p.type[i];
       if (type != plasma && type != cytoplasm) continue;
-      const Vec3 r = c + box.minimum_image(p.position(i) - c);
-      SurfacePoint s;
-      if (!surface_.near_surface(r) || !surface_.nearest(r, s)) continue;
-      if ((type == plasma) == (s.distance >= 0)) continue;
-      mine.push_back({static_cast<std::size_t>(i), r - 2.0 * s.distance * s.normal, s.velocity});
+      const Vec3 r0 = c + box.minimum_image(sim_->step_start_position(i) - c);
+      const Vec3 r1 = r0 + box.minimum_image(p.position(i) - sim_->step_start_position(i));
+      if (!sweep_.may_touch(r0, r1)) continue;
+      const MembraneSweep::Path path = sweep_.resolve(r0, r1, type == plasma ? 1 : -1);
+      if (path.contacts == 0) continue;
+      contacts += path.contacts, pinned += path.pinned;
+      mine.push_back({static_cast<std::size_t>(i), path.position, path.shift, path.reverse});
     }
 #pragma omp critical
     out.insert(out.end(), mine.begin(), mine.end());
   }
+  contacts_ += contacts, pinned_ += pinned;
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+}
+
+void CtcSystem::launch_cell(const Vec3& v) {
+  dpd::Particles& p = sim_->modify_particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.type[i] == vertex || p.type[i] == cytoplasm) p.set_velocity(i, p.velocity(i) + v);
 }
 
 void CtcSystem::step() {

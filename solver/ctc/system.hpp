@@ -1,7 +1,7 @@
 #pragma once
 // The chapter-6 system: the DPD fluid in the vessel (frozen wall layer + bounce-back, body
 // force f/n per particle along the centreline), the CTC membrane on its own DPD particles
-// with plasma and cytoplasm kept apart (MembraneSurface bounce-back), and the receptor-ligand
+// with plasma and cytoplasm kept apart (MembraneSweep: continuous collision), and the receptor-ligand
 // bonds (adhesion::AdhesionModel), advanced together: one DPD step (membrane and bond
 // forces through the force hook) then one Monte Carlo step of the bonds.
 //
@@ -12,6 +12,7 @@
 
 #include "adhesion/model.hpp"
 #include "ctc/membrane_surface.hpp"
+#include "ctc/membrane_sweep.hpp"
 #include "ctc/parameters.hpp"
 #include "dpd/simulation.hpp"
 #include "dpd/vessel_wall.hpp"
@@ -38,7 +39,15 @@ public:
   double time() const { return sim_->time(); }
 
   CellState cell_state() const;
-  // Plasma particles inside the membrane plus cytoplasm particles outside it (should be 0).
+  // Adds v to the velocity of the cell: its vertices and its cytoplasm (an impact set up
+  // at a given speed, as the stress tests do).
+  void launch_cell(const Vec3& v);
+  // Membrane contacts of fluid particles so far (each a bounce-back), and those of them
+  // that hit max_contacts in one step and rode with the membrane instead (should be 0).
+  long membrane_contacts() const { return contacts_; }
+  long pinned_particles() const { return pinned_; }
+  // Plasma particles inside the membrane plus cytoplasm particles outside it, by the exact
+  // ray parity of MembraneSurface::inside (0 by construction of MembraneSweep).
   int leaks() const { return static_cast<int>(leaked_particles().size()); }
   struct Leak {
     Vec3 position;            // thesis frame, the image nearest the cell
@@ -101,6 +110,8 @@ private:
   std::vector<std::uint32_t> vertex_ids_;
   std::vector<int> receptors_;
   MembraneSurface surface_;
+  MembraneSweep sweep_;
+  long contacts_ = 0, pinned_ = 0;
   std::unique_ptr<adhesion::AdhesionModel> bonds_;
   adhesion::StepEvents events_;
   Vec3 release_centre_;  // thesis frame

@@ -183,6 +183,7 @@ void Simulation::compute_forces() {
 void Simulation::step() {
   if (fast_hook_ && fast_stale_) locate_fast_particles();
   if (!forces_current_) compute_forces();
+  if (bounce_hook_) sx_ = p_.x, sy_ = p_.y, sz_ = p_.z;
   advance_positions();
   if (fast_hook_) advance_fast_particles();
   if (bounce_hook_) apply_bounces();
@@ -258,11 +259,12 @@ void Simulation::apply_bounces() {
   const bool track = std::isfinite(largest_move2_);
   for (const Bounce& b : bounces_) {
     const std::size_t i = b.index;
+    const double sign = b.reverse ? -1.0 : 1.0;
     p_.set_position(i, box_.wrap(b.position));
-    p_.set_velocity(i, 2.0 * b.surface_velocity - p_.velocity(i));
-    wx_[i] = 2.0 * b.surface_velocity.x() - wx_[i];
-    wy_[i] = 2.0 * b.surface_velocity.y() - wy_[i];
-    wz_[i] = 2.0 * b.surface_velocity.z() - wz_[i];
+    p_.set_velocity(i, sign * p_.velocity(i) + b.shift);
+    wx_[i] = sign * wx_[i] + b.shift.x();
+    wy_[i] = sign * wy_[i] + b.shift.y();
+    wz_[i] = sign * wz_[i] + b.shift.z();
     if (track)
       largest_move2_ = std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
                                                     .squaredNorm());

@@ -69,16 +69,21 @@ public:
   int last_fast_substeps() const { return last_substeps_; }
   int most_fast_substeps() const { return most_substeps_; }
   // A moving impermeable surface (a cell membrane between plasma and cytoplasm): called
-  // after every position update, before the forces, it lists the particles that crossed it
-  // with their mirrored positions and the surface velocity there; each gets bounce-back
-  // relative to the surface, v -> 2 u - v (and the same for the predicted velocity).
+  // after every position update, before the forces, it lists the particles whose paths over
+  // the step (from step_start_position to the present position) met it, with their new
+  // positions and velocities v -> (reverse ? -v : v) + shift (the same for the predicted
+  // velocity): one bounce-back relative to a surface moving at u is reverse, shift = 2 u.
   struct Bounce {
     std::size_t index;
     Vec3 position;
-    Vec3 surface_velocity;
+    Vec3 shift;
+    bool reverse = true;
   };
   using BounceHook = std::function<void(const Particles&, std::vector<Bounce>&)>;
   void set_moving_boundary(BounceHook hook) { bounce_hook_ = std::move(hook); }
+  // Where particle i (present index) was at the start of the step in progress, as stored
+  // (wrapped); kept only while a moving boundary is set, for its hook.
+  Vec3 step_start_position(std::size_t i) const { return Vec3(sx_[i], sy_[i], sz_[i]); }
 
   void step();
   void run(long steps);
@@ -138,6 +143,7 @@ private:
   bool fast_forces_current_ = false;
   bool fast_stale_ = true;  // indices to be looked up again (new or reordered particles)
   std::vector<Bounce> bounces_;
+  std::vector<double> sx_, sy_, sz_;  // positions at the start of the step (moving boundary only)
   std::shared_ptr<const WallGeometry> wall_;
   std::vector<std::uint8_t> specular_;  // [type]: 1 = specular reflection
   // Where each particle last had its wall distance evaluated, and that distance (0: unknown).

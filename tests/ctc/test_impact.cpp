@@ -1,0 +1,93 @@
+// The hardest wall impact of the chapter-6 quick runs, rebuilt: the f = 45 cell reached the
+// outer wall of bend 3 at 37.6 r_c per time unit, normal to the wall (series.csv of
+// reproductions/chapter6/runs/quick/curved_f45_s1: vz = -37.6 at t = 10.15, membrane on the
+// wall at t = 10.16-10.17). The state itself is one hour of transit away, so the small
+// straight vessel's cell (D = 8, d = 5) is thrown at the wall at that speed, with its
+// cytoplasm, and followed until it has come to rest on the wall, at dt and at 2 dt. No
+// particle crosses the membrane, so the particles inside it (counted by the exact ray parity
+// of MembraneSurface::inside, not by the sweep) stay the cytoplasm, every step. The impact
+// is the same on one thread and on two, bit for bit.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "ctc/system.hpp"
+
+using namespace biofsi::ctc;
+
+namespace {
+
+constexpr double impact_speed = 37.6;  // the bend-3 event's normal speed
+
+CtcParameters impact_case(double dt) {
+  CtcParameters p = small_straight_case();
+  p.fluid.dt = dt;
+  p.fluid.force_density = 45.0;  // the event's drive
+  return p;
+}
+
+void throw_at_the_wall(double dt) {
+  CtcSystem system(impact_case(dt));
+  const double v0 = system.cell_state().volume;
+  system.launch_cell(Vec3(0.0, 0.0, -impact_speed));  // towards the lower wall, 1.5 away
+  double closest = INFINITY, fastest = 0, volume_change = 0;
+  const long steps = std::lround(0.12 / dt);
+  for (long n = 0; n < steps; ++n) {
+    system.step();
+    ASSERT_EQ(system.leaks(), 0) << "dt = " << dt << ", step " << n + 1;
+    const CellState s = system.cell_state();
+    closest = std::min(closest, system.wall_contact(1.0).min_distance);
+    fastest = std::max(fastest, -s.velocity.z());
+    volume_change = std::max(volume_change, std::abs(s.volume / v0 - 1.0));
+  }
+  std::printf("dt = %g: %ld steps, %ld membrane contacts, %ld pinned, closest wall approach %.3g, "
+              "largest |V/V0 - 1| %.3g, fastest approach %.1f\n",
+              dt, steps, system.membrane_contacts(), system.pinned_particles(), closest, volume_change, fastest);
+  EXPECT_LT(closest, 0.05);  // the membrane reached the wall: this was an impact
+  EXPECT_EQ(system.pinned_particles(), 0);
+  // The volume constraint (K_v = 7.83e5, eq. 88) holds V against a pressure p as
+  // |V/V0 - 1| = p / K_v; the impact's stagnation pressure is at most rho U^2 = 3 x 37.6^2
+  // = 4240, i.e. 0.54 %: 1 % is twice that.
+  EXPECT_LT(volume_change, 0.01);
+}
+
+}  // namespace
+
+TEST(CtcImpact, HardestImpactLeaksNothingAtDt) { throw_at_the_wall(1e-3); }
+TEST(CtcImpact, HardestImpactLeaksNothingAtTwiceDt) { throw_at_the_wall(2e-3); }
+
+namespace {
+
+// The particles (in id order) after the first 40 steps of the impact on `threads` threads.
+biofsi::dpd::Particles impact_with_threads(int threads, long& contacts) {
+  omp_set_num_threads(threads);
+  CtcSystem system(impact_case(1e-3));
+  system.launch_cell(Vec3(0.0, 0.0, -impact_speed));
+  for (int n = 0; n < 40; ++n) system.step();
+  contacts = system.membrane_contacts();
+  biofsi::dpd::Particles p = system.fluid().particles();
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) order[p.id[i]] = static_cast<std::uint32_t>(i);
+  p.permute(order);
+  return p;
+}
+
+}  // namespace
+
+TEST(CtcImpact, BitwiseTheSameOnOneAndTwoThreads) {
+  const int saved = omp_get_max_threads();
+  long contacts_one = 0, contacts_two = 0;
+  const biofsi::dpd::Particles one = impact_with_threads(1, contacts_one);
+  const biofsi::dpd::Particles two = impact_with_threads(2, contacts_two);
+  omp_set_num_threads(saved);
+  EXPECT_GT(contacts_one, 0);  // the sweep bounced particles in this stretch
+  EXPECT_EQ(contacts_one, contacts_two);
+  EXPECT_EQ(one.x, two.x);
+  EXPECT_EQ(one.y, two.y);
+  EXPECT_EQ(one.z, two.z);
+  EXPECT_EQ(one.vx, two.vx);
+  EXPECT_EQ(one.vy, two.vy);
+  EXPECT_EQ(one.vz, two.vz);
+}
