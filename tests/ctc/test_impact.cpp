@@ -29,8 +29,11 @@ CtcParameters impact_case(double dt) {
 }
 
 void throw_at_the_wall(double dt) {
-  CtcSystem system(impact_case(dt));
+  const CtcParameters p = impact_case(dt);
+  CtcSystem system(p);
   const double v0 = system.cell_state().volume;
+  long cell_particles = 0;  // vertices and cytoplasm, of mass 1: what the launch sets moving
+  for (int t : system.fluid().particles().type) cell_particles += t == vertex || t == cytoplasm;
   system.launch_cell(Vec3(0.0, 0.0, -impact_speed));  // towards the lower wall, 1.5 away
   double closest = INFINITY, fastest = 0, volume_change = 0;
   const long steps = std::lround(0.12 / dt);
@@ -47,10 +50,16 @@ void throw_at_the_wall(double dt) {
               dt, steps, system.membrane_contacts(), system.pinned_particles(), closest, volume_change, fastest);
   EXPECT_LT(closest, 0.05);  // the membrane reached the wall: this was an impact
   EXPECT_EQ(system.pinned_particles(), 0);
-  // The volume constraint (K_v = 7.83e5, eq. 88) holds V against a pressure p as
-  // |V/V0 - 1| = p / K_v; the impact's stagnation pressure is at most rho U^2 = 3 x 37.6^2
-  // = 4240, i.e. 0.54 %: 1 % is twice that.
-  EXPECT_LT(volume_change, 0.01);
+  // The enclosed volume is held by the volume constraint, K_v (V - V0)^2 / (2 V0) (eq. 88),
+  // which can store at most the energy the impact brings: the launch's kinetic energy
+  // M U^2 / 2, plus the drive's work over the run and the cell's thermal energy, each under
+  // 1 % of it (f/n = 15 along the vessel over 0.12 time units: 15 x 0.11 per particle, and
+  // 1.5 kBT, against U^2 / 2 = 707). So |V/V0 - 1| <= sqrt(1.01 M U^2 / (K_v V0)) (0.15 for
+  // this cell). The count of particles inside is exact: 0 leaks every step.
+  const double bound =
+      std::sqrt(1.01 * double(cell_particles) * impact_speed * impact_speed / (p.cell.membrane.volume_modulus * v0));
+  std::printf("volume change bound %.3g\n", bound);
+  EXPECT_LT(volume_change, bound);
 }
 
 }  // namespace

@@ -27,3 +27,7 @@ endif()
 # The whole coupled cilium step against its kernel-only rate (cilium_step.cpp).
 add_executable(biofsi_bench_cilium_step cilium_step.cpp)
 target_link_libraries(biofsi_bench_cilium_step PRIVATE biofsi_cilium)
+
+# The whole chapter 6 step at the quick profile's size (ctc_step.cpp).
+add_executable(biofsi_bench_ctc_step ctc_step.cpp)
+target_link_libraries(biofsi_bench_ctc_step PRIVATE biofsi_ctc)
