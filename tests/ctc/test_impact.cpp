@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "ctc/system.hpp"
 
@@ -69,18 +70,19 @@ TEST(CtcImpact, HardestImpactLeaksNothingAtTwiceDt) { throw_at_the_wall(2e-3); }
 
 namespace {
 
-// The particles (in id order) after the first 40 steps of the impact on `threads` threads.
-biofsi::dpd::Particles impact_with_threads(int threads, long& contacts) {
+// Every particle's position and velocity, in id order, after the first 40 steps of the
+// impact on `threads` threads, and the membrane contacts so far.
+std::vector<double> impact_with_threads(int threads, long& contacts) {
   omp_set_num_threads(threads);
   CtcSystem system(impact_case(1e-3));
   system.launch_cell(Vec3(0.0, 0.0, -impact_speed));
   for (int n = 0; n < 40; ++n) system.step();
   contacts = system.membrane_contacts();
-  biofsi::dpd::Particles p = system.fluid().particles();
-  std::vector<std::uint32_t> order(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) order[p.id[i]] = static_cast<std::uint32_t>(i);
-  p.permute(order);
-  return p;
+  const biofsi::dpd::Particles& p = system.fluid().particles();
+  std::vector<double> state;
+  for (std::uint32_t i : p.index_by_id())
+    for (double v : {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]}) state.push_back(v);
+  return state;
 }
 
 }  // namespace
@@ -88,15 +90,10 @@ biofsi::dpd::Particles impact_with_threads(int threads, long& contacts) {
 TEST(CtcImpact, BitwiseTheSameOnOneAndTwoThreads) {
   const int saved = omp_get_max_threads();
   long contacts_one = 0, contacts_two = 0;
-  const biofsi::dpd::Particles one = impact_with_threads(1, contacts_one);
-  const biofsi::dpd::Particles two = impact_with_threads(2, contacts_two);
+  const std::vector<double> one = impact_with_threads(1, contacts_one);
+  const std::vector<double> two = impact_with_threads(2, contacts_two);
   omp_set_num_threads(saved);
   EXPECT_GT(contacts_one, 0);  // the sweep bounced particles in this stretch
   EXPECT_EQ(contacts_one, contacts_two);
-  EXPECT_EQ(one.x, two.x);
-  EXPECT_EQ(one.y, two.y);
-  EXPECT_EQ(one.z, two.z);
-  EXPECT_EQ(one.vx, two.vx);
-  EXPECT_EQ(one.vy, two.vy);
-  EXPECT_EQ(one.vz, two.vz);
+  EXPECT_TRUE(one == two);  // bit for bit (== on doubles), every particle
 }
