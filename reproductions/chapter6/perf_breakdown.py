@@ -12,7 +12,7 @@ import re
 import sys
 
 PARTS = [  # (part, pattern of the frames that belong to it), innermost match wins
-    ("bounce-back (membrane sweep)", r"MembraneSweep|earliest_contact|TriangleGrid|bounce_off_membrane|apply_bounces"),
+    ("membrane bounce-back", r"MembraneSweep|earliest_contact|TriangleGrid|bounce_off_membrane|apply_bounces"),
     ("pair forces", r"pair_force_loop|force_on<|keep_near|add_near_forces|dpd::.*loop<|Simulation::pair_forces"),
     ("neighbour lists", r"NeighbourList::build|CellList|rebuild_neighbour_list|permute|list_is_stale"),
     ("walls (reflection)", r"Simulation::reflect|signed_distance|outward_normal|size_wall_clearance"),
