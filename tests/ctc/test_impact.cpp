@@ -5,8 +5,9 @@
 // straight vessel's cell (D = 8, d = 5) is thrown at the wall at that speed, with its
 // cytoplasm, and followed until it has come to rest on the wall, at dt and at 2 dt. No
 // particle crosses the membrane, so the particles inside it (counted by the exact ray parity
-// of MembraneSurface::inside, not by the sweep) stay the cytoplasm, every step. The impact
-// is the same on one thread and on two, bit for bit.
+// of MembraneSurface::inside, not by the sweep) stay the cytoplasm, every step. (The per-step
+// closest-point check that MembraneSweep replaced counted up to 6 leaked particles here at
+// dt and 7 at 2 dt.) The impact is the same on one thread and on two, bit for bit.
 #include <gtest/gtest.h>
 #include <omp.h>
 

@@ -4,7 +4,8 @@
 # Usage: validation/bench/run.sh BUILD_DIR OUT_DIR [LAMMPS]
 #   BUILD_DIR  the CMake build folder (configured with -DBIOFSI_WITH_PALABOS_BENCH=ON
 #              for the Palabos rows)
-#   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, dpd_ratios.csv, machine.txt, *.log, lbm.png/.pdf
+#   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, dpd_ratios.csv, ctc.csv, machine.txt, *.log,
+#              lbm.png/.pdf
 #   LAMMPS     optional path to an lmp binary with pair_style dpd
 # Environment (optional): BENCH_SIZE (128), BENCH_SIZE2 (100), PALABOS_RANKS ("1 2"),
 #   PALABOS_ARGS, MPIRUN (mpirun), STREAM_STATISTIC (median; "best" = STREAM's own
@@ -269,6 +270,22 @@ if [[ $(wc -l < "$out/dpd_ratios.csv") -gt 1 ]]; then
   echo
   echo "== DPD: biofsi (T threads) / LAMMPS (T MPI ranks); target at T = 2: biofsi >= 3.0e6"
   column -t -s, "$out/dpd_ratios.csv" 2>/dev/null || cat "$out/dpd_ratios.csv"
+fi
+
+
+# --- 4b. the chapter 6 step: the whole CtcSystem step at the quick profile's size --------
+# (validation/bench/ctc_step.cpp: wall and CPU time per step, medians of 3 x 10 steps)
+echo "case,threads,particles,ms_per_step,cpu_ms_per_step,particle_steps_per_s" > "$out/ctc.csv"
+: > "$out/ctc.log"
+ctc=$bench/biofsi_bench_ctc_step
+if [[ -x $ctc ]]; then
+  for t in 1 2; do
+    OMP_NUM_THREADS=$t "$ctc" 10 3 2>> "$out/ctc.log" | grep -v '^case,' >> "$out/ctc.csv" \
+      || fail "biofsi_bench_ctc_step (threads $t)" ctc.log
+  done
+  column -t -s, "$out/ctc.csv" 2>/dev/null || cat "$out/ctc.csv"
+else
+  note "biofsi_bench_ctc_step not built ($ctc): no chapter 6 step rows"
 fi
 
 # --- 5. figure -----------------------------------------------------------------------
