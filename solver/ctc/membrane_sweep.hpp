@@ -14,7 +14,12 @@
 // a sign change of some triangle's cubic while on that triangle, and every such root is
 // found (swept_triangle.hpp), so a particle that ends its path without a contact is on the
 // side where it started. A contact moves the particle contact_offset off the triangle to
-// its own side, so that the next piece of the path starts clear of the plane.
+// its own side, so that the next piece of the path starts clear of the plane. That offset,
+// along the contact triangle's normal n, keeps the particle on its side of a neighbour
+// triangle (normal n') too wherever n . n' > 0, i.e. wherever the membrane folds less
+// sharply than a right angle, as its bending energy keeps it (at a ridge one side's
+// half-space is enough, at a valley the contact point is already on the neighbour's side).
+// Left open: two sheets of the membrane closer than contact_offset (a self-contact).
 #include <vector>
 
 #include <Eigen/Core>
