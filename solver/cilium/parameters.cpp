@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace biofsi::cilium {
 
@@ -18,45 +19,12 @@ int cells(double metres, double dx, const char* name) {
   const double n = metres / dx;
   const int rounded = int(std::lround(n));
   if (rounded < 4 || std::abs(n - rounded) > 1e-6 * n) {
-    std::ostringstream m;
-    m << "cilium box: " << name << " = " << n << " cells is not a whole number >= 4 at this resolution";
-    throw std::invalid_argument(m.str());
+    throw std::invalid_argument(
+        fmt::format("cilium box: {} = {:g} cells is not a whole number >= 4 at this resolution", name, n));
   }
   return rounded;
 }
 }  // namespace
-
-LinearDensity linear_density_from_string(const std::string& s) {
-  if (s == "excess") return LinearDensity::excess;
-  if (s == "printed") return LinearDensity::printed;
-  if (s == "total") return LinearDensity::total;
-  throw std::invalid_argument("linear density '" + s + "': allowed excess, printed, total");
-}
-
-std::string to_string(LinearDensity d) {
-  switch (d) {
-    case LinearDensity::excess: return "excess";
-    case LinearDensity::printed: return "printed";
-    case LinearDensity::total: return "total";
-  }
-  return "?";
-}
-
-SpringQuadratic spring_quadratic_from_string(const std::string& s) {
-  if (s == "as_printed") return SpringQuadratic::as_printed;
-  if (s == "stiffening") return SpringQuadratic::stiffening;
-  if (s == "none") return SpringQuadratic::none;
-  throw std::invalid_argument("spring quadratic term '" + s + "': allowed as_printed, stiffening, none");
-}
-
-std::string to_string(SpringQuadratic q) {
-  switch (q) {
-    case SpringQuadratic::as_printed: return "as_printed";
-    case SpringQuadratic::stiffening: return "stiffening";
-    case SpringQuadratic::none: return "none";
-  }
-  return "?";
-}
 
 double PhysicalParameters::effective_alpha() const {
   switch (spring_quadratic) {
