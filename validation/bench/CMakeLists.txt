@@ -41,3 +41,7 @@ target_link_libraries(biofsi_bench_accuracy PRIVATE biofsi_cilium biofsi_validat
 add_test(NAME unit.accuracy_cost
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/paper-figures/test_accuracy_cost.py)
 set_tests_properties(unit.accuracy_cost PROPERTIES LABELS unit TIMEOUT 60)
+
+# The whole chapter 6 step at the quick profile's size (ctc_step.cpp).
+add_executable(biofsi_bench_ctc_step ctc_step.cpp)
+target_link_libraries(biofsi_bench_ctc_step PRIVATE biofsi_ctc)
