@@ -3,7 +3,7 @@
 # Idempotent and quiet when nothing is missing. Usage: deps.sh [bench]
 set -euo pipefail
 pkgs=(cmake g++ make git libeigen3-dev libgsl-dev libboost-math-dev libboost-program-options-dev
-      libgtest-dev libfccp-dev libfmt-dev python3 python3-matplotlib python3-numpy python3-vtk9)
+      libgtest-dev libfccp-dev libfmt-dev clang-format-14 python3 python3-matplotlib python3-numpy python3-vtk9)
 if [[ "${1:-}" == bench ]]; then
   pkgs+=(libplb-dev libopenmpi-dev openmpi-bin libtinyxml-dev)
 fi

@@ -34,3 +34,7 @@ if(Python3_Interpreter_FOUND)
                    ${PROJECT_SOURCE_DIR}/solver)
   set_tests_properties(architecture.dependencies PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+
+# Every C++ file keeps the style of .clang-format (tests/architecture/check_format.sh).
+add_test(NAME architecture.format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.format PROPERTIES LABELS unit TIMEOUT 120)

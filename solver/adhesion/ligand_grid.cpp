@@ -16,14 +16,12 @@ LigandGrid::LigandGrid(const Eigen::Matrix3Xd& ligands, double radius, const Vec
   if (!(radius > 0.0 && std::isfinite(radius)))
     throw std::invalid_argument("adhesion: search radius = " + std::to_string(radius) +
                                 " is outside the allowed range (0, inf)");
-  if (!ligands_.allFinite())
-    throw std::invalid_argument("adhesion: ligand positions must be finite");
+  if (!ligands_.allFinite()) throw std::invalid_argument("adhesion: ligand positions must be finite");
   for (int a = 0; a < 3; ++a) {
     if (periods_[a] < 0.0 || (periods_[a] > 0.0 && periods_[a] <= 2.0 * radius)) {
       std::ostringstream s;
       s << "adhesion: period along axis " << a << " = " << periods_[a]
-        << " is outside the allowed range 0 (open) or (2 radius, inf) = ("
-        << 2.0 * radius << ", inf)";
+        << " is outside the allowed range 0 (open) or (2 radius, inf) = (" << 2.0 * radius << ", inf)";
       throw std::invalid_argument(s.str());
     }
     if (periods_[a] > 0.0) {
@@ -36,8 +34,7 @@ LigandGrid::LigandGrid(const Eigen::Matrix3Xd& ligands, double radius, const Vec
       const double extent = ligands_.cols() > 0 ? ligands_.row(a).maxCoeff() - origin_[a] : 0.0;
       count_[a] = static_cast<long>(std::floor(extent / width_[a]));
       if (count_[a] > kOffset - 2)
-        throw std::invalid_argument("adhesion: ligands span too many search cells along axis " +
-                                    std::to_string(a));
+        throw std::invalid_argument("adhesion: ligands span too many search cells along axis " + std::to_string(a));
     }
   }
   std::vector<std::pair<std::uint64_t, int>> keyed(ligands_.cols());
@@ -91,8 +88,7 @@ int LigandGrid::neighbour_indices(int a, long c, long out[3]) const {
 }
 
 std::uint64_t LigandGrid::key(const Cell& c) {
-  return static_cast<std::uint64_t>(c[0] + kOffset) |
-         static_cast<std::uint64_t>(c[1] + kOffset) << 21 |
+  return static_cast<std::uint64_t>(c[0] + kOffset) | static_cast<std::uint64_t>(c[1] + kOffset) << 21 |
          static_cast<std::uint64_t>(c[2] + kOffset) << 42;
 }
 

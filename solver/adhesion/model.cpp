@@ -20,20 +20,17 @@ const AdhesionParameters& validated(const AdhesionParameters& p) {
 void require_index(int i, int count, const char* what) {
   if (i < 0 || i >= count) {
     std::ostringstream s;
-    s << "adhesion: " << what << " index = " << i << " is outside the allowed range [0, "
-      << count - 1 << "]";
+    s << "adhesion: " << what << " index = " << i << " is outside the allowed range [0, " << count - 1 << "]";
     throw std::invalid_argument(s.str());
   }
 }
 
 }  // namespace
 
-AdhesionModel::AdhesionModel(const AdhesionParameters& parameters, int receptor_count,
-                             const Eigen::Matrix3Xd& ligands, const Vec3& periods)
-    : parameters_(validated(parameters)),
-      grid_(ligands, parameters.d_on, periods),
-      ligand_of_(std::max(receptor_count, 0), -1),
-      receptor_of_(ligands.cols(), -1) {
+AdhesionModel::AdhesionModel(const AdhesionParameters& parameters, int receptor_count, const Eigen::Matrix3Xd& ligands,
+                             const Vec3& periods)
+    : parameters_(validated(parameters)), grid_(ligands, parameters.d_on, periods),
+      ligand_of_(std::max(receptor_count, 0), -1), receptor_of_(ligands.cols(), -1) {
   if (receptor_count < 0)
     throw std::invalid_argument("adhesion: receptor_count = " + std::to_string(receptor_count) +
                                 " is outside the allowed range [0, inf)");
@@ -41,9 +38,8 @@ AdhesionModel::AdhesionModel(const AdhesionParameters& parameters, int receptor_
 
 void AdhesionModel::require_receptors(const Eigen::Matrix3Xd& receptors) const {
   if (receptors.cols() != receptor_count())
-    throw std::invalid_argument("adhesion: receptor positions have " +
-                                std::to_string(receptors.cols()) + " columns, expected " +
-                                std::to_string(receptor_count()));
+    throw std::invalid_argument("adhesion: receptor positions have " + std::to_string(receptors.cols()) +
+                                " columns, expected " + std::to_string(receptor_count()));
 }
 
 Vec3 AdhesionModel::bond_vector(const Bond& b, const Eigen::Matrix3Xd& receptors) const {
@@ -54,8 +50,8 @@ void AdhesionModel::form_bond(int receptor, int ligand, long step) {
   require_index(receptor, receptor_count(), "receptor");
   require_index(ligand, ligand_count(), "ligand");
   if (ligand_of_[receptor] >= 0 || receptor_of_[ligand] >= 0)
-    throw std::invalid_argument("adhesion: receptor " + std::to_string(receptor) +
-                                " or ligand " + std::to_string(ligand) + " is already bound");
+    throw std::invalid_argument("adhesion: receptor " + std::to_string(receptor) + " or ligand " +
+                                std::to_string(ligand) + " is already bound");
   const Bond b{receptor, ligand, step};
   bonds_.insert(std::upper_bound(bonds_.begin(), bonds_.end(), b,
                                  [](const Bond& x, const Bond& y) { return x.receptor < y.receptor; }),
@@ -64,23 +60,20 @@ void AdhesionModel::form_bond(int receptor, int ligand, long step) {
   receptor_of_[ligand] = receptor;
 }
 
-std::vector<Rupture> AdhesionModel::decide_ruptures(const Eigen::Matrix3Xd& receptors,
-                                                    long step) const {
+std::vector<Rupture> AdhesionModel::decide_ruptures(const Eigen::Matrix3Xd& receptors, long step) const {
   std::vector<Rupture> out;
   for (const Bond& b : bonds_) {
     const double length = bond_vector(b, receptors).norm();
     // eq. 90: certain beyond d_off, else with probability 1 - exp(-k_off dt).
     const double xi = uniform01(parameters_.seed, step, b.receptor, b.ligand, Event::rupture);
-    if (length >= parameters_.d_off || xi < off_probability(parameters_, length))
-      out.push_back({b, step, length});
+    if (length >= parameters_.d_off || xi < off_probability(parameters_, length)) out.push_back({b, step, length});
   }
   return out;
 }
 
-void AdhesionModel::candidates_of(int receptor, const Vec3& x, long step,
-                                  std::vector<Candidate>& out) const {
+void AdhesionModel::candidates_of(int receptor, const Vec3& x, long step, std::vector<Candidate>& out) const {
   grid_.for_each_within(x, [&](int ligand, const Vec3&, double length) {
-    if (receptor_of_[ligand] >= 0) return;  // only free ligands (section 2.8)
+    if (receptor_of_[ligand] >= 0) return;                    // only free ligands (section 2.8)
     const double p_on = on_probability(parameters_, length);  // eq. 89
     if (p_on <= 0.0) return;
     const double xi = uniform01(parameters_.seed, step, receptor, ligand, Event::formation);
@@ -88,8 +81,8 @@ void AdhesionModel::candidates_of(int receptor, const Vec3& x, long step,
   });
 }
 
-std::vector<AdhesionModel::Candidate> AdhesionModel::formation_candidates(
-    const Eigen::Matrix3Xd& receptors, long step) const {
+std::vector<AdhesionModel::Candidate> AdhesionModel::formation_candidates(const Eigen::Matrix3Xd& receptors,
+                                                                          long step) const {
   std::vector<int> free;
   for (int r = 0; r < receptor_count(); ++r)
     if (ligand_of_[r] < 0) free.push_back(r);
@@ -131,8 +124,7 @@ StepEvents AdhesionModel::step(const Eigen::Matrix3Xd& receptors, long step) {
   }
   if (!events.formed.empty()) {
     bonds_.insert(bonds_.end(), events.formed.begin(), events.formed.end());
-    std::sort(bonds_.begin(), bonds_.end(),
-              [](const Bond& a, const Bond& b) { return a.receptor < b.receptor; });
+    std::sort(bonds_.begin(), bonds_.end(), [](const Bond& a, const Bond& b) { return a.receptor < b.receptor; });
   }
   return events;
 }

@@ -48,8 +48,8 @@ struct StepEvents {
 class AdhesionModel {
 public:
   // `periods`: see LigandGrid (0 = open axis). Parameters are validated.
-  AdhesionModel(const AdhesionParameters& parameters, int receptor_count,
-                const Eigen::Matrix3Xd& ligands, const Vec3& periods = Vec3::Zero());
+  AdhesionModel(const AdhesionParameters& parameters, int receptor_count, const Eigen::Matrix3Xd& ligands,
+                const Vec3& periods = Vec3::Zero());
 
   // One Monte Carlo step at step index `step` with the receptors at `receptors`
   // (3 x receptor_count). Returns what formed and what broke.

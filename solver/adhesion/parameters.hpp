@@ -21,21 +21,21 @@ enum class RuptureLaw {
 };
 
 struct AdhesionParameters {
-  double k_on0 = 1960.0;          // unstressed on rate
-  double k_off0 = 3.92;           // unstressed off rate
-  double sigma_on = 116.82;       // effective on strength
-  double sigma_off = 11.68;       // effective off strength
-  double d_on = 0.1;              // association distance
-  double d_off = 0.1;             // dissociation distance
-  double spring_constant = 4.67e5;// K_s
-  double rest_length = 0.025;     // l_b^0
-  double receptor_density = 4.63; // n_r per unit area
-  double ligand_density = 1.73;   // n_l per unit area
-  double dt = 2.5e-4;             // time step
-  double kBT = 1.0;               // k_B T at 310 K
+  double k_on0 = 1960.0;            // unstressed on rate
+  double k_off0 = 3.92;             // unstressed off rate
+  double sigma_on = 116.82;         // effective on strength
+  double sigma_off = 11.68;         // effective off strength
+  double d_on = 0.1;                // association distance
+  double d_off = 0.1;               // dissociation distance
+  double spring_constant = 4.67e5;  // K_s
+  double rest_length = 0.025;       // l_b^0
+  double receptor_density = 4.63;   // n_r per unit area
+  double ligand_density = 1.73;     // n_l per unit area
+  double dt = 2.5e-4;               // time step
+  double kBT = 1.0;                 // k_B T at 310 K
   RuptureLaw rupture_law = RuptureLaw::thesis_quadratic;
-  double bell_length = 0.0;       // Bell's reactive compliance x_b (no thesis value)
-  std::uint64_t seed = 1;         // of the counter-based random numbers
+  double bell_length = 0.0;  // Bell's reactive compliance x_b (no thesis value)
+  std::uint64_t seed = 1;    // of the counter-based random numbers
 
   // Throws std::invalid_argument naming the field, its value and the allowed range.
   void validate() const;

@@ -11,17 +11,16 @@
 namespace biofsi::adhesion {
 
 enum class Event : std::uint64_t {
-  formation = 1,  // xi_1 of section 2.8 for a free receptor-ligand pair
-  rupture = 2,    // xi_2 for an existing bond
-  site_order = 3, // the random order of systematic site sampling
-  patch_u = 4,    // rejection sampling on a parametrised patch
+  formation = 1,   // xi_1 of section 2.8 for a free receptor-ligand pair
+  rupture = 2,     // xi_2 for an existing bond
+  site_order = 3,  // the random order of systematic site sampling
+  patch_u = 4,     // rejection sampling on a parametrised patch
   patch_v = 5,
   patch_accept = 6,
 };
 
 // Uniform on [0, 1) with 53 random bits.
-inline double uniform01(std::uint64_t seed, std::uint64_t step, std::uint64_t a,
-                        std::uint64_t b, Event event) {
+inline double uniform01(std::uint64_t seed, std::uint64_t step, std::uint64_t a, std::uint64_t b, Event event) {
   using core::mix64;
   std::uint64_t h = core::step_key(seed, step);
   h = mix64(h ^ (static_cast<std::uint64_t>(event) * 0xd6e8feb86659fd93ULL));

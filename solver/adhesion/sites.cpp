@@ -26,9 +26,9 @@ Eigen::VectorXd vertex_areas(const Eigen::Matrix3Xd& vertices, const Eigen::Matr
   for (int t = 0; t < triangles.cols(); ++t) {
     for (int k = 0; k < 3; ++k)
       if (triangles(k, t) < 0 || triangles(k, t) >= vertices.cols())
-        throw std::invalid_argument("adhesion: triangle " + std::to_string(t) +
-                                    " has vertex index " + std::to_string(triangles(k, t)) +
-                                    " outside [0, " + std::to_string(vertices.cols() - 1) + "]");
+        throw std::invalid_argument("adhesion: triangle " + std::to_string(t) + " has vertex index " +
+                                    std::to_string(triangles(k, t)) + " outside [0, " +
+                                    std::to_string(vertices.cols() - 1) + "]");
     const Eigen::Vector3d a = vertices.col(triangles(0, t)), b = vertices.col(triangles(1, t)),
                           c = vertices.col(triangles(2, t));
     const double third = (b - a).cross(c - a).norm() / 6.0;
@@ -37,8 +37,7 @@ Eigen::VectorXd vertex_areas(const Eigen::Matrix3Xd& vertices, const Eigen::Matr
   return area;
 }
 
-std::vector<int> systematic_sample(const Eigen::VectorXd& areas, double density,
-                                   std::uint64_t seed) {
+std::vector<int> systematic_sample(const Eigen::VectorXd& areas, double density, std::uint64_t seed) {
   require_density(density);
   for (int i = 0; i < areas.size(); ++i) {
     const double expected = density * areas[i];
@@ -71,8 +70,7 @@ std::vector<int> systematic_sample(const Eigen::VectorXd& areas, double density,
   return taken;
 }
 
-std::vector<int> receptor_sites(const Eigen::Matrix3Xd& vertices,
-                                const Eigen::Matrix3Xi& triangles, double density,
+std::vector<int> receptor_sites(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix3Xi& triangles, double density,
                                 std::uint64_t seed) {
   return systematic_sample(vertex_areas(vertices, triangles), density, seed);
 }
@@ -81,20 +79,18 @@ Eigen::Matrix3Xd select_columns(const Eigen::Matrix3Xd& points, const std::vecto
   Eigen::Matrix3Xd out(3, indices.size());
   for (std::size_t k = 0; k < indices.size(); ++k) {
     if (indices[k] < 0 || indices[k] >= points.cols())
-      throw std::invalid_argument("adhesion: column index " + std::to_string(indices[k]) +
-                                  " is outside [0, " + std::to_string(points.cols() - 1) + "]");
+      throw std::invalid_argument("adhesion: column index " + std::to_string(indices[k]) + " is outside [0, " +
+                                  std::to_string(points.cols() - 1) + "]");
     out.col(k) = points.col(indices[k]);
   }
   return out;
 }
 
-Eigen::Matrix3Xd ligands_from_samples(const Eigen::Matrix3Xd& samples,
-                                      const Eigen::VectorXd& sample_areas, double density,
-                                      std::uint64_t seed) {
+Eigen::Matrix3Xd ligands_from_samples(const Eigen::Matrix3Xd& samples, const Eigen::VectorXd& sample_areas,
+                                      double density, std::uint64_t seed) {
   if (sample_areas.size() != samples.cols())
-    throw std::invalid_argument("adhesion: " + std::to_string(sample_areas.size()) +
-                                " sample areas for " + std::to_string(samples.cols()) +
-                                " sample points");
+    throw std::invalid_argument("adhesion: " + std::to_string(sample_areas.size()) + " sample areas for " +
+                                std::to_string(samples.cols()) + " sample points");
   return select_columns(samples, systematic_sample(sample_areas, density, seed));
 }
 
@@ -111,16 +107,15 @@ void require_patch(const SurfacePatch& patch) {
   if (!patch.map) throw std::invalid_argument("adhesion: the surface patch has no map");
   if (!(patch.u_max > patch.u_min) || !(patch.v_max > patch.v_min)) {
     std::ostringstream s;
-    s << "adhesion: patch parameter ranges [" << patch.u_min << ", " << patch.u_max << "] x ["
-      << patch.v_min << ", " << patch.v_max << "] must have u_max > u_min and v_max > v_min";
+    s << "adhesion: patch parameter ranges [" << patch.u_min << ", " << patch.u_max << "] x [" << patch.v_min << ", "
+      << patch.v_max << "] must have u_max > u_min and v_max > v_min";
     throw std::invalid_argument(s.str());
   }
 }
 
 // (u, v) of cell centre (i, j) on an n x n grid.
 Eigen::Vector2d cell_centre(const SurfacePatch& p, int i, int j, int n) {
-  return {p.u_min + (i + 0.5) * (p.u_max - p.u_min) / n,
-          p.v_min + (j + 0.5) * (p.v_max - p.v_min) / n};
+  return {p.u_min + (i + 0.5) * (p.u_max - p.u_min) / n, p.v_min + (j + 0.5) * (p.v_max - p.v_min) / n};
 }
 
 }  // namespace
@@ -154,16 +149,13 @@ Eigen::Matrix3Xd ligands_on_patch(const SurfacePatch& patch, double density, std
   for (long attempt = 0; accepted < count; ++attempt) {
     if (attempt > 1000 * count + 1000)
       throw std::runtime_error("adhesion: ligand rejection sampling does not converge");
-    const double u = patch.u_min + (patch.u_max - patch.u_min) *
-                                       uniform01(seed, attempt, 0, 0, Event::patch_u);
-    const double v = patch.v_min + (patch.v_max - patch.v_min) *
-                                       uniform01(seed, attempt, 0, 0, Event::patch_v);
+    const double u = patch.u_min + (patch.u_max - patch.u_min) * uniform01(seed, attempt, 0, 0, Event::patch_u);
+    const double v = patch.v_min + (patch.v_max - patch.v_min) * uniform01(seed, attempt, 0, 0, Event::patch_v);
     const double element = area_element(patch, u, v);
     if (element > bound)
       throw std::runtime_error("adhesion: the patch's area element exceeds the rejection bound "
                                "(it varies faster than a 64 x 64 grid resolves)");
-    if (uniform01(seed, attempt, 0, 0, Event::patch_accept) * bound < element)
-      out.col(accepted++) = patch.map(u, v);
+    if (uniform01(seed, attempt, 0, 0, Event::patch_accept) * bound < element) out.col(accepted++) = patch.map(u, v);
   }
   return out;
 }

@@ -26,21 +26,18 @@ Eigen::VectorXd vertex_areas(const Eigen::Matrix3Xd& vertices, const Eigen::Matr
 // Indices (increasing) of the samples taken, sample i with probability density * areas[i].
 // Throws std::invalid_argument if density * areas[i] > 1 for some i (a coarser mesh than
 // the site density allows) or for density <= 0 / negative areas.
-std::vector<int> systematic_sample(const Eigen::VectorXd& areas, double density,
-                                   std::uint64_t seed);
+std::vector<int> systematic_sample(const Eigen::VectorXd& areas, double density, std::uint64_t seed);
 
 // Receptor sites: vertex indices of the mesh chosen by area at density n_r.
-std::vector<int> receptor_sites(const Eigen::Matrix3Xd& vertices,
-                                const Eigen::Matrix3Xi& triangles, double density,
+std::vector<int> receptor_sites(const Eigen::Matrix3Xd& vertices, const Eigen::Matrix3Xi& triangles, double density,
                                 std::uint64_t seed);
 
 // The columns `indices` of `points` (e.g. the receptor positions of the current vertices).
 Eigen::Matrix3Xd select_columns(const Eigen::Matrix3Xd& points, const std::vector<int>& indices);
 
 // Ligands on a surface given by sample points that each stand for an area.
-Eigen::Matrix3Xd ligands_from_samples(const Eigen::Matrix3Xd& samples,
-                                      const Eigen::VectorXd& sample_areas, double density,
-                                      std::uint64_t seed);
+Eigen::Matrix3Xd ligands_from_samples(const Eigen::Matrix3Xd& samples, const Eigen::VectorXd& sample_areas,
+                                      double density, std::uint64_t seed);
 
 // A parametrised surface patch r(u, v), u in [u_min, u_max], v in [v_min, v_max].
 struct SurfacePatch {

@@ -22,13 +22,12 @@ double WallShearField::mean_magnitude() const {
 WallShearField wall_shear(const flow::Fluid& fluid, boundary::Face wall) {
   const auto& e = fluid.extent();
   if (wall != boundary::Face::zmin && wall != boundary::Face::zmax)
-    throw std::invalid_argument("wall shear: only the z walls are supported, not " +
-                                boundary::to_string(wall));
+    throw std::invalid_argument("wall shear: only the z walls are supported, not " + boundary::to_string(wall));
   if (e.nz < 2) throw std::invalid_argument("wall shear: needs nz >= 2, nz = " + std::to_string(e.nz));
   const bool bottom = wall == boundary::Face::zmin;
   const int z0 = bottom ? 0 : e.nz - 1, z1 = bottom ? 1 : e.nz - 2;
   const double n_z = bottom ? 1.0 : -1.0;  // unit normal into the fluid
-  constexpr int yz = 4, xz = 5;             // deviatoric_stress order: xx yy zz xy yz xz
+  constexpr int yz = 4, xz = 5;            // deviatoric_stress order: xx yy zz xy yz xz
   WallShearField f{e.nx, e.ny, std::vector<double>(std::size_t(e.nx) * e.ny),
                    std::vector<double>(std::size_t(e.nx) * e.ny)};
   for (int y = 0; y < e.ny; ++y)
@@ -48,8 +47,7 @@ void OsiAccumulator::add(const WallShearField& field, double dt) {
     integral_abs_tx_.assign(field.tx.size(), 0.0);
     integral_mag_.assign(field.tx.size(), 0.0);
   }
-  if (field.tx.size() != integral_tx_.size())
-    throw std::invalid_argument("OSI accumulator: the wall changed size");
+  if (field.tx.size() != integral_tx_.size()) throw std::invalid_argument("OSI accumulator: the wall changed size");
   for (std::size_t k = 0; k < field.tx.size(); ++k) {
     integral_tx_[k] += field.tx[k] * dt;
     integral_abs_tx_[k] += std::abs(field.tx[k]) * dt;

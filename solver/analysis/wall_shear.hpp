@@ -43,8 +43,8 @@ public:
   void reset();
   double duration() const { return duration_; }
   std::vector<double> osi() const;
-  std::vector<double> mean_tx() const;           // time average of tau_x
-  std::vector<double> mean_magnitude() const;    // time average of |tau|
+  std::vector<double> mean_tx() const;                     // time average of tau_x
+  std::vector<double> mean_magnitude() const;              // time average of |tau|
   double area_fraction_below(double osi_threshold) const;  // e.g. OSI < 0.5 (Fig. 4.12)
 
 private:

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "app/fluid_scene.hpp"
-#include "lattice/d3q19.hpp"
 #include "core/format.hpp"
+#include "lattice/d3q19.hpp"
 #include "units/cost.hpp"
 
 namespace biofsi::app {
@@ -13,19 +13,24 @@ namespace {
 using boundary::Face;
 using boundary::Type;
 
-const char* const unit_keys[] = {"units.length_m", "units.length_cells", "units.viscosity_m2s",
-                                 "units.density_kgm3"};
+const char* const unit_keys[] = {"units.length_m", "units.length_cells", "units.viscosity_m2s", "units.density_kgm3"};
 
 bool is_default(const io::Scene& scene, const std::string& key) {
   const io::KeySpec& spec = *scene.schema().find(key);
   const io::SceneValue& d = *spec.default_value;
   switch (spec.type) {
-    case io::KeyType::real: return scene.real(key) == std::get<double>(d);
-    case io::KeyType::integer: return scene.integer(key) == std::get<long>(d);
-    case io::KeyType::text: return scene.text(key) == std::get<std::string>(d);
-    case io::KeyType::flag: return scene.flag(key) == std::get<bool>(d);
-    case io::KeyType::choice: return scene.choice(key) == std::get<std::string>(d);
-    case io::KeyType::vector3: return scene.vector3(key) == std::get<std::array<double, 3>>(d);
+  case io::KeyType::real:
+    return scene.real(key) == std::get<double>(d);
+  case io::KeyType::integer:
+    return scene.integer(key) == std::get<long>(d);
+  case io::KeyType::text:
+    return scene.text(key) == std::get<std::string>(d);
+  case io::KeyType::flag:
+    return scene.flag(key) == std::get<bool>(d);
+  case io::KeyType::choice:
+    return scene.choice(key) == std::get<std::string>(d);
+  case io::KeyType::vector3:
+    return scene.vector3(key) == std::get<std::array<double, 3>>(d);
   }
   return true;
 }
@@ -78,10 +83,9 @@ void check_periodic_pairs(const io::Scene& scene, const boundary::FaceConditions
     const bool lo_periodic = faces[int(lo)].type == Type::periodic, hi_periodic = faces[int(hi)].type == Type::periodic;
     if (lo_periodic == hi_periodic) continue;
     const Face periodic = lo_periodic ? lo : hi, other = lo_periodic ? hi : lo;
-    scene.fail(face_key(periodic, "type"), std::string("needs its opposite face periodic too, but ") +
-                                               face_key(other, "type") + " = '" +
-                                               boundary::to_string(faces[int(other)].type) +
-                                               "': periodic faces come in pairs");
+    scene.fail(face_key(periodic, "type"),
+               std::string("needs its opposite face periodic too, but ") + face_key(other, "type") + " = '" +
+                   boundary::to_string(faces[int(other)].type) + "': periodic faces come in pairs");
   }
 }
 
@@ -90,8 +94,9 @@ void check_on_node_width(const io::Scene& scene, const flow::FluidSetup& s) {
   for (const Face face : boundary::all_faces) {
     const int a = boundary::axis_of(face);
     if (boundary::is_link_type(s.faces[int(face)].type) || n[a] >= 3) continue;
-    scene.fail(face_key(face, "type"), std::string("is an on-node condition and needs at least 3 cells across, but domain.n") +
-                                           axis_name(a) + " = " + std::to_string(n[a]));
+    scene.fail(face_key(face, "type"),
+               std::string("is an on-node condition and needs at least 3 cells across, but domain.n") + axis_name(a) +
+                   " = " + std::to_string(n[a]));
   }
 }
 
@@ -102,9 +107,7 @@ void check_tau_bounds(const io::Scene& scene, const flow::FluidSetup& s) {
     scene.fail("fluid.tau_min", "must be below fluid.tau_max = " + scene.value_text("fluid.tau_max"));
 }
 
-std::string cell_text(const Cell& c) {
-  return fmt::format("({}, {}, {})", c[0], c[1], c[2]);
-}
+std::string cell_text(const Cell& c) { return fmt::format("({}, {}, {})", c[0], c[1], c[2]); }
 
 std::string domain_text(const lbm::Extent& e) {
   return "the domain " + std::to_string(e.nx) + " x " + std::to_string(e.ny) + " x " + std::to_string(e.nz) +
@@ -123,8 +126,8 @@ void check_output_cells(const io::Scene& scene, const FluidCase& c) {
   if (c.output.profile) {
     const Cell column{(*c.output.profile)[0], (*c.output.profile)[1], 0};
     if (!inside(column, e))
-      scene.fail("output.profile", "names the column x = " + std::to_string(column[0]) + ", y = " +
-                                       std::to_string(column[1]) + ", outside " + domain_text(e));
+      scene.fail("output.profile", "names the column x = " + std::to_string(column[0]) +
+                                       ", y = " + std::to_string(column[1]) + ", outside " + domain_text(e));
   }
 }
 

@@ -20,11 +20,10 @@ void check_mach(const io::Scene& scene, const CiliumCase& c, const cilium::Latti
   const double mach = lattice::mach_number(s.peak_velocity);
   if (!(mach <= max_mach))
     scene.fail("flow.reynolds_peak",
-               "gives the peak lattice velocity u0 = " +
-                   core::short_number(s.peak_velocity) + ", Mach u0/c_s = " + core::short_number(mach) +
-                   ", above " + core::short_number(max_mach) + " at resolution.cells_per_length = " +
-                   std::to_string(c.resolution.cells_per_length) + " and fluid.tau = " +
-                   core::short_number(c.resolution.tau) +
+               "gives the peak lattice velocity u0 = " + core::short_number(s.peak_velocity) +
+                   ", Mach u0/c_s = " + core::short_number(mach) + ", above " + core::short_number(max_mach) +
+                   " at resolution.cells_per_length = " + std::to_string(c.resolution.cells_per_length) +
+                   " and fluid.tau = " + core::short_number(c.resolution.tau) +
                    " (u0 = Re nu / D in lattice units: it grows with tau and shrinks with the cells per "
                    "length): lower it, refine, or lower fluid.tau");
 }
@@ -42,8 +41,8 @@ void check_memory(const io::Scene& scene, const CiliumCase& c, const cilium::Lat
   const auto& e = s.extent;
   const double bytes = fluid_memory_bytes(e) * (1.0 + 1.0 / (double(e.nx) * e.ny));
   try {
-    units::check_memory(units::estimate_cost({e.nx, e.ny, e.nz}, s.period * c.control.max_periods,
-                                             bytes / double(e.cells())));
+    units::check_memory(
+        units::estimate_cost({e.nx, e.ny, e.nz}, s.period * c.control.max_periods, bytes / double(e.cells())));
   } catch (const units::UnitsError& error) {
     scene.fail("resolution.cells_per_length", std::string("is too fine for this machine: ") + error.what());
   }

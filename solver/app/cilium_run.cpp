@@ -5,9 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "app/build_info.hpp"
 #include "app/cilium_checks.hpp"
 #include "app/cilium_scene.hpp"
-#include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "app/study_run.hpp"
 #include <filesystem>
@@ -22,8 +22,7 @@ namespace {
 // different case from this one's state.
 void check_resume_overrides(const CommandLine& cl) {
   for (const auto& o : cl.overrides)
-    if (o.rfind("run.", 0) != 0)
-      throw UsageError("--resume: --set " + o + ": only run.* keys may change on a resume");
+    if (o.rfind("run.", 0) != 0) throw UsageError("--resume: --set " + o + ": only run.* keys may change on a resume");
   if (!std::filesystem::exists(*cl.resume / "checkpoint" / "study.txt"))
     throw UsageError("--resume " + cl.resume->string() + ": no checkpoint there (checkpoint/study.txt)");
 }
@@ -37,8 +36,7 @@ bool may_differ_on_warm_start(const std::string& key) {
 
 cilium::StudyControl::WarmStart warm_start_source(const std::filesystem::path& dir, const io::Scene& scene) {
   const std::string where = "--from " + dir.string() + ": ";
-  if (!std::filesystem::exists(dir / "scene.ini"))
-    throw UsageError(where + "no run there (scene.ini missing)");
+  if (!std::filesystem::exists(dir / "scene.ini")) throw UsageError(where + "no run there (scene.ini missing)");
   if (!std::filesystem::exists(dir / "checkpoint" / "study.txt"))
     throw UsageError(where + "no checkpoint there (checkpoint/study.txt): the run has not finished a cycle");
   const io::Scene source = io::Scene::load(cilium_scene_schema(), dir / "scene.ini", {});
@@ -68,13 +66,14 @@ int cilium_command(const CommandLine& cl) {
              per_period * c.control.max_periods, c.control.max_periods);
   std::fflush(stdout);
   if (cl.plan) {  // one line for scripts (reproductions/sweep.sh sums it over a sweep)
-    fmt::print("plan: cells_per_length={} cells={} steps_per_period={:.0f} max_periods={} cell_updates_per_period={:.6g}\n",
-               c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
+    fmt::print(
+        "plan: cells_per_length={} cells={} steps_per_period={:.0f} max_periods={} cell_updates_per_period={:.6g}\n",
+        c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
     return exit_code::done;
   }
-  io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume)
-                                   : io::RunDirectory::create(cl.results, scene,
-                                                              {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+  io::RunDirectory run =
+      cl.resume ? io::RunDirectory::reopen(*cl.resume)
+                : io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());

@@ -12,7 +12,8 @@ io::SceneSchema make_schema() {
   s.text("name", "cilium", "scene name (the results folder is named after the file)")
       .real("flow.reynolds_peak", 0.2, "", "Re_peak = u0 D / nu (eq. 100)", Range::positive())
       .real("flow.womersley", 0.6, "", "Wo = D sqrt(2 pi f / nu) (eq. 100)", Range::positive())
-      .real("fluid.power_law_index", 1.0, "", "n of nu = m gammadot^(n-1) (eq. 108); 1 = Newtonian; with n != 1 "
+      .real("fluid.power_law_index", 1.0, "",
+            "n of nu = m gammadot^(n-1) (eq. 108); 1 = Newtonian; with n != 1 "
             "flow.reynolds_peak is Re_PL (eq. 114), m follows from it (see solver/cilium/parameters.hpp)",
             Range::between(0.2, 3.0))
       .real("geometry.plate_distance", 24e-6, "m", "D, distance between the plates (Table 4.1)", Range::positive())
@@ -29,28 +30,28 @@ io::SceneSchema make_schema() {
       .real("cilium.diameter", 0.2e-6, "m", "cilium diameter d; h = max(d/2, dx) (eq. 74)", Range::positive())
       .real("cilium.density", 1110.0, "kg/m^3", "cilium density rho_c (Table 4.1)", Range::positive())
       .choice_of("cilium.linear_density", cilium::PhysicalParameters{}.linear_density,
-              "rho_d of eq. 50: (rho_c - rho) pi d^2/4, Table 4.1's 8.72e-12 kg/m, or rho_c pi d^2/4 "
-              "(INTERPRETATIONS.md: Cilium: linear density)")
+                 "rho_d of eq. 50: (rho_c - rho) pi d^2/4, Table 4.1's 8.72e-12 kg/m, or rho_c pi d^2/4 "
+                 "(INTERPRETATIONS.md: Cilium: linear density)")
       .real("cilium.bending", 1.5e-23, "N m^2", "bending rigidity K_b (Table 4.1)", Range::positive())
-      .real("cilium.stretching", 1e-7, "N", "stretching coefficient K_s (eq. 51; not in the thesis)",
-            Range::positive())
+      .real("cilium.stretching", 1e-7, "N", "stretching coefficient K_s (eq. 51; not in the thesis)", Range::positive())
       .real("cilium.spring_k", 4.6e-12, "N/rad", "basal spring k (Resnick; unit per cilium.spring_units)",
             Range::at_least(0))
       .real("cilium.spring_alpha", -1e-10, "N/rad^2", "basal spring alpha (Resnick)")
       .choice_of("cilium.spring_units", cilium::PhysicalParameters{}.spring_units,
-              "M = L (k theta + alpha theta|theta|), or M = k theta + ... with k in N m/rad "
-              "(INTERPRETATIONS.md: Cilium: basal spring units)")
+                 "M = L (k theta + alpha theta|theta|), or M = k theta + ... with k in N m/rad "
+                 "(INTERPRETATIONS.md: Cilium: basal spring units)")
       .choice_of("cilium.spring_quadratic", cilium::PhysicalParameters{}.spring_quadratic,
-              "the alpha term: as printed (softening for alpha < 0), |alpha| (stiffening), or none")
-      .integer("resolution.cells_per_length", cilium::Resolution{}.cells_per_length, "cells", "N = L / dx; ds = dx; W_d and H_d must be whole cells",
-               Range::between(4, 400))
+                 "the alpha term: as printed (softening for alpha < 0), |alpha| (stiffening), or none")
+      .integer("resolution.cells_per_length", cilium::Resolution{}.cells_per_length, "cells",
+               "N = L / dx; ds = dx; W_d and H_d must be whole cells", Range::between(4, 400))
       .integer("run.min_periods", 2, "periods", "cycles before the periodic test may stop the run", Range::at_least(1))
       .integer("run.max_periods", 8, "periods", "cap on the number of cycles", Range::at_least(1))
       .real("run.periodic_tolerance", 0.01, "", "cycle-to-cycle change of the tip trajectory / its amplitude",
             Range::positive())
       .integer("run.samples_per_period", 100, "", "samples per cycle (even)", Range::between(8, 100000))
       .integer("run.profiles_per_period", 10, "", "cilium snapshots in the recorded cycle", Range::between(1, 100000))
-      .integer("run.fields_per_period", 4, "", "VTK flow fields (velocity, vorticity, Q) in the recorded cycle; divides samples_per_period",
+      .integer("run.fields_per_period", 4, "",
+               "VTK flow fields (velocity, vorticity, Q) in the recorded cycle; divides samples_per_period",
                Range::between(0, 100000))
       .flag("run.reference", true, "also run the channel without the cilium (WSS/OSI reference)");
   return s;
@@ -104,10 +105,10 @@ CiliumCase build_cilium_case(const io::Scene& s) {
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     const bool box = what.rfind("cilium box", 0) == 0;  // a resolution that does not tile the box
-    throw io::SceneError("scene " + s.file().string() + ": " +
-                         (box ? "resolution.cells_per_length = " + s.value_text("resolution.cells_per_length") + ": "
-                              : std::string()) +
-                         what);
+    throw io::SceneError(
+        "scene " + s.file().string() + ": " +
+        (box ? "resolution.cells_per_length = " + s.value_text("resolution.cells_per_length") + ": " : std::string()) +
+        what);
   }
   return c;
 }

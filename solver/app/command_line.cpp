@@ -15,19 +15,25 @@ struct Subcommand {
 };
 
 constexpr Subcommand subcommands[] = {
-    {"run", Command::run, true, true},       {"describe", Command::describe, true, false},
-    {"keys", Command::keys, false, false},   {"help", Command::help, false, false},
-    {"cilium", Command::cilium, true, true}, {"cilium-keys", Command::cilium_keys, false, false},
-    {"ctc", Command::ctc, true, true},       {"ctc-keys", Command::ctc_keys, false, false},
+    {"run", Command::run, true, true},
+    {"describe", Command::describe, true, false},
+    {"keys", Command::keys, false, false},
+    {"help", Command::help, false, false},
+    {"cilium", Command::cilium, true, true},
+    {"cilium-keys", Command::cilium_keys, false, false},
+    {"ctc", Command::ctc, true, true},
+    {"ctc-keys", Command::ctc_keys, false, false},
     {"ctc-describe", Command::ctc_describe, true, false},
-    {"--help", Command::help, false, false}, {"-h", Command::help, false, false},
+    {"--help", Command::help, false, false},
+    {"-h", Command::help, false, false},
     {"--version", Command::version, false, false},
 };
 
 const Subcommand& find_subcommand(const std::string& name) {
   for (const auto& s : subcommands)
     if (name == s.name) return s;
-  throw UsageError("unknown command '" + name + "' (expected run, describe, keys, cilium, cilium-keys, ctc, ctc-describe, ctc-keys or help)");
+  throw UsageError("unknown command '" + name +
+                   "' (expected run, describe, keys, cilium, cilium-keys, ctc, ctc-describe, ctc-keys or help)");
 }
 
 po::options_description options_for(const Subcommand& sub) {
@@ -68,7 +74,8 @@ CommandLine read_options(const Subcommand& sub, const std::vector<std::string>& 
     if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
     return cl;
   }
-  if (!vm.count("scene")) throw UsageError(std::string(sub.name) + ": missing the scene file (biofsi " + sub.name + " SCENE.ini)");
+  if (!vm.count("scene"))
+    throw UsageError(std::string(sub.name) + ": missing the scene file (biofsi " + sub.name + " SCENE.ini)");
   cl.scene = vm["scene"].as<std::string>();
   if (vm.count("set")) cl.overrides = vm["set"].as<std::vector<std::string>>();
   if (vm.count("from")) cl.from = vm["from"].as<std::string>();
@@ -95,6 +102,7 @@ std::string usage_text() {
        "      run the scene; writes DIR/<scene>/<run-id>/ (DIR defaults to 'results')\n"
        "  biofsi describe SCENE.ini [--set key=value ...]\n"
        "      print the resolved parameters, dimensionless numbers and cost; writes nothing\n"
+       "      (a cilium scene: its plan line, as cilium --plan; a ctc scene: as ctc-describe)\n"
        "  biofsi keys\n"
        "      print every scene key with its type, default, unit, range and help\n"
        "  biofsi cilium SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"

@@ -35,7 +35,7 @@ struct CommandLine {
 
 // A malformed command line: the message says what is wrong.
 class UsageError : public std::runtime_error {
- public:
+public:
   explicit UsageError(const std::string& message) : std::runtime_error(message) {}
 };
 

@@ -27,8 +27,8 @@ int ctc_describe_command(const CommandLine& cl) {
   const dpd::DpdUnits u = dpd::DpdUnits::table_6_1();
   namespace dim = dpd::dimension;
   fmt::print("biofsi ctc-describe {}: {} vessel\n", scene.file().string(), ctc::to_string(p.vessel));
-  fmt::print("units: C_l = {:g} m, C_e = {:g} J, C_mu = {:.4g} Pa s, C_t = {:.4g} s (solver/dpd/units.hpp)\n\n", u.length(),
-             u.energy(), u.viscosity(), u.time());
+  fmt::print("units: C_l = {:g} m, C_e = {:g} J, C_mu = {:.4g} Pa s, C_t = {:.4g} s (solver/dpd/units.hpp)\n\n",
+             u.length(), u.energy(), u.viscosity(), u.time());
   fmt::print("  {:<34} {:>12}   {:>12}\n", "quantity", "DPD", "physical (SI)");
   row("vessel diameter D", p.layout.diameter, u, dim::length, "m");
   row("bend radii R1", p.layout.outer_bend_radius, u, dim::length, "m");

@@ -11,9 +11,10 @@ using io::Range;
 io::SceneSchema make_schema() {
   io::SceneSchema s;
   s.text("name", "ctc", "scene name (the results folder is named after the file)")
-      .choice_of("vessel.kind", ctc::CtcParameters{}.vessel,
-              "the curved vessel of Fig. 6.1 (our centreline, solver/geometry/vessel.hpp) or the straight control of "
-              "equal centreline length")
+      .choice_of(
+          "vessel.kind", ctc::CtcParameters{}.vessel,
+          "the curved vessel of Fig. 6.1 (our centreline, solver/geometry/vessel.hpp) or the straight control of "
+          "equal centreline length")
       .real("vessel.diameter", 14.0, "um", "D (Table 6.1)", Range::positive())
       .real("vessel.outer_bend_radius", 28.0, "um", "R1, first and third bend (Table 6.1)", Range::positive())
       .real("vessel.middle_bend_radius", 42.0, "um", "R2, second bend (Table 6.1)", Range::positive())
@@ -24,7 +25,8 @@ io::SceneSchema make_schema() {
             Range::at_least(0))
       .real("fluid.number_density", 3.0, "", "DPD number density n", Range::positive())
       .real("fluid.repulsion", 25.0, "", "a_ij of eq. 78 (all fluid pairs)", Range::at_least(0))
-      .real("fluid.friction", 4.5, "", "gamma of eq. 79 (all fluid pairs); eta = 1.43 with n = 3 "
+      .real("fluid.friction", 4.5, "",
+            "gamma of eq. 79 (all fluid pairs); eta = 1.43 with n = 3 "
             "(INTERPRETATIONS.md: DPD: number density and viscosity)",
             Range::positive())
       .real("fluid.kBT", 1.0, "", "k_B T (Table 6.1)", Range::positive())
@@ -34,25 +36,30 @@ io::SceneSchema make_schema() {
       .real("cell.release_y", 0.0, "um", "release position along y (0: the middle of the joined straights)")
       .integer("cell.mesh_level", 4, "", "icosphere subdivision (level 4: 2562 vertices; n_r needs >= 4 at d_c = 9)",
                Range::between(1, 6))
-      .integer("cell.substeps", 20, "", "membrane and bond forces sub-cycled at least this many times per DPD step "
+      .integer("cell.substeps", 20, "",
+               "membrane and bond forces sub-cycled at least this many times per DPD step "
                "(r-RESPA; more while a spring nears l_max or bonds hold, see solver/ctc/parameters.hpp)",
                Range::between(1, 1000))
-      .integer("cell.max_substeps", 2560, "", "the most sub-steps one DPD step may take (a step that fails with them stops "
-               "the run)", Range::between(1, 100000))
+      .integer("cell.max_substeps", 2560, "",
+               "the most sub-steps one DPD step may take (a step that fails with them stops "
+               "the run)",
+               Range::between(1, 100000))
       .real("cell.bending", 841.12, "", "K_b of eq. 86 (Table 6.1)", Range::at_least(0))
-      .real("cell.shear_modulus", 14720.0, "", "mu0 of the WLC-POW network (not in Table 6.1: 10x Fedosov 2010's red cell, "
+      .real("cell.shear_modulus", 14720.0, "",
+            "mu0 of the WLC-POW network (not in Table 6.1: 10x Fedosov 2010's red cell, "
             "see solver/ctc/parameters.hpp)",
             Range::positive())
       .real("cell.global_area", 7.83e5, "", "K_area^tot of eq. 87 (Table 6.1)", Range::at_least(0))
       .real("cell.local_area", 1.21e3, "", "K_area of eq. 87 (Table 6.1)", Range::at_least(0))
       .real("cell.volume", 7.83e5, "", "K_volume of eq. 88 (Table 6.1)", Range::at_least(0))
       .real("cell.membrane_repulsion", 25.0, "", "a between membrane vertices and fluid particles", Range::at_least(0))
-      .real("cell.membrane_wall_repulsion", 200.0, "", "a_w between membrane vertices and wall particles (the cell-wall contact "
+      .real("cell.membrane_wall_repulsion", 200.0, "",
+            "a_w between membrane vertices and wall particles (the cell-wall contact "
             "model; reproductions/chapter6/contact)",
             Range::at_least(0))
       .real("cell.membrane_friction", 4.5, "", "gamma between membrane vertices and fluid", Range::at_least(0))
-      .real("cell.membrane_wall_friction", 0.0, "", "gamma between membrane vertices and wall particles (0: frictionless contact)",
-            Range::at_least(0))
+      .real("cell.membrane_wall_friction", 0.0, "",
+            "gamma between membrane vertices and wall particles (0: frictionless contact)", Range::at_least(0))
       .flag("adhesion.enabled", true, "receptor-ligand bonds (section 2.8)")
       .real("adhesion.k_on0", 1960.0, "", "unstressed on rate (Table 6.1)", Range::at_least(0))
       .real("adhesion.k_off0", 3.92, "", "unstressed off rate (Table 6.1)", Range::at_least(0))

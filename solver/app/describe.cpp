@@ -22,20 +22,20 @@ std::string interval(double a, double b) { return fmt::format("[{}, {}]", g(a), 
 
 // Two aligned columns: quantity, value.
 class Table {
- public:
+public:
   void add(std::string name, std::string value) { rows_.push_back({std::move(name), std::move(value)}); }
   void print(std::ostream& out) const {
     std::size_t width = 0;
     for (const auto& r : rows_) width = std::max(width, r.first.size());
-    for (const auto& r : rows_) out << "  " << r.first << std::string(width - r.first.size() + 2, ' ') << r.second << "\n";
+    for (const auto& r : rows_)
+      out << "  " << r.first << std::string(width - r.first.size() + 2, ' ') << r.second << "\n";
   }
 
- private:
+private:
   std::vector<std::pair<std::string, std::string>> rows_;
 };
 
 bool power_law(const FluidCase& c) { return c.setup.viscosity == lbm::Viscosity::power_law; }
-
 
 // The viscosity of Re and Wo: nu, or for the power-law fluid the viscosity
 // at the characteristic shear rate u0/D, nu_c = m (u0/D)^(n-1), with which
@@ -51,7 +51,8 @@ std::string faces_text(const FluidCase& c) {
   std::string text;
   for (int a = 0; a < 3; ++a) {
     const char* names[] = {"x", "y", "z"};
-    const auto lo = boundary::to_string(c.setup.faces[2 * a].type), hi = boundary::to_string(c.setup.faces[2 * a + 1].type);
+    const auto lo = boundary::to_string(c.setup.faces[2 * a].type),
+               hi = boundary::to_string(c.setup.faces[2 * a + 1].type);
     if (!text.empty()) text += "; ";
     text += std::string(names[a]) + ": " + (lo == hi ? lo : lo + " / " + hi);
   }
@@ -120,11 +121,13 @@ void add_numbers(Table& t, const io::Scene& scene, const FluidCase& c) {
   t.add("Ma = u0 / c_s", g(mach) + (mach > 0.1 ? " (above 0.1: compressibility error ~ Ma^2)" : ""));
   double prescribed = std::hypot(c.initial_velocity[0], c.initial_velocity[1], c.initial_velocity[2]);
   for (const auto& fc : c.setup.faces)
-    if (boundary::reads_velocity(fc.type)) prescribed = std::max(prescribed, std::hypot(fc.velocity[0], fc.velocity[1], fc.velocity[2]));
-  t.add("Ma of prescribed speeds", g(prescribed * std::sqrt(3.0)) + " (initial and boundary; allowed <= " +
-                                       g(max_prescribed_mach) + ")");
+    if (boundary::reads_velocity(fc.type))
+      prescribed = std::max(prescribed, std::hypot(fc.velocity[0], fc.velocity[1], fc.velocity[2]));
+  t.add("Ma of prescribed speeds",
+        g(prescribed * std::sqrt(3.0)) + " (initial and boundary; allowed <= " + g(max_prescribed_mach) + ")");
   const double viscous_time = D * D / nu;
-  t.add("viscous time D^2/nu", g(viscous_time) + " steps (run.steps = " + g(double(c.run.steps) / viscous_time) + " of them)");
+  t.add("viscous time D^2/nu",
+        g(viscous_time) + " steps (run.steps = " + g(double(c.run.steps) / viscous_time) + " of them)");
 }
 
 void add_cost(Table& t, const FluidCase& c) {

@@ -95,7 +95,8 @@ OutputPlan read_output(const io::Scene& scene) {
 double largest_prescribed_speed(const FluidCase& c) {
   double u = norm(c.initial_velocity);
   for (const Face face : boundary::all_faces)
-    if (boundary::reads_velocity(c.setup.faces[int(face)].type)) u = std::max(u, norm(vec(c.setup.faces[int(face)].velocity)));
+    if (boundary::reads_velocity(c.setup.faces[int(face)].type))
+      u = std::max(u, norm(vec(c.setup.faces[int(face)].velocity)));
   return u;
 }
 
@@ -145,12 +146,14 @@ std::optional<units::LatticeUnits> read_units(const io::Scene& scene, const Flui
 
 flow::Vec3 ForcingSchedule::at(long step) const {
   switch (type) {
-    case ForcingType::none: return {0, 0, 0};
-    case ForcingType::uniform: return force;
-    case ForcingType::oscillating: {
-      const double s = std::sin(2 * std::numbers::pi * double(step) / period);
-      return {force[0] + amplitude[0] * s, force[1] + amplitude[1] * s, force[2] + amplitude[2] * s};
-    }
+  case ForcingType::none:
+    return {0, 0, 0};
+  case ForcingType::uniform:
+    return force;
+  case ForcingType::oscillating: {
+    const double s = std::sin(2 * std::numbers::pi * double(step) / period);
+    return {force[0] + amplitude[0] * s, force[1] + amplitude[1] * s, force[2] + amplitude[2] * s};
+  }
   }
   return {0, 0, 0};
 }

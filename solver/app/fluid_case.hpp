@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
 #include "flow/fluid.hpp"
 #include "io/scene.hpp"
 #include "units/lattice_units.hpp"
-#include "core/enum_names.hpp"
 
 namespace biofsi::app {
 
@@ -41,8 +41,8 @@ struct RunControl {
 };
 
 struct OutputPlan {
-  long every = 100;      // CSV samples
-  long vtk_every = 0;    // 0: only the final field
+  long every = 100;    // CSV samples
+  long vtk_every = 0;  // 0: only the final field
   std::vector<Cell> probes;
   std::optional<std::array<int, 2>> profile;  // (x, y) of the final z-profile
   bool wall_shear = false;
@@ -50,8 +50,8 @@ struct OutputPlan {
 
 // The scales of the dimensionless numbers (see `biofsi describe`).
 struct Reference {
-  double length = 0;    // cells
-  double velocity = 0;  // lattice units
+  double length = 0;            // cells
+  double velocity = 0;          // lattice units
   std::string velocity_source;  // how `velocity` was found, for describe
 };
 

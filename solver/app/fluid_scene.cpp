@@ -30,11 +30,10 @@ void declare_fluid(io::SceneSchema& s) {
             "relaxation time, nu = (tau - 1/2)/3 (eq. 11); with power_law it only sets dt for [units]",
             Range::greater_than(0.5))
       .choice_of("fluid.viscosity", lbm::Viscosity::newtonian,
-              "viscosity model: constant, or nu = m gammadot^(n-1) (eq. 108)")
+                 "viscosity model: constant, or nu = m gammadot^(n-1) (eq. 108)")
       .real("fluid.power_law_m", 1.0 / 6.0, "dx^2 dt^(n-2)", "power-law consistency index m (eq. 108)",
             Range::positive())
-      .real("fluid.power_law_n", 1.0, "", "power-law index n: < 1 shear thinning, > 1 thickening",
-            Range::positive())
+      .real("fluid.power_law_n", 1.0, "", "power-law index n: < 1 shear thinning, > 1 thickening", Range::positive())
       .real("fluid.tau_min", 0.501, "dt", "power-law lower bound of the local tau", Range::greater_than(0.5))
       .real("fluid.tau_max", 10.0, "dt", "power-law upper bound of the local tau", Range::greater_than(0.5))
       .flag("fluid.mrt_magic", false, "MRT: s_q from Lambda = 3/16 (wall exactly half-way) instead of 1.2")
@@ -44,7 +43,7 @@ void declare_fluid(io::SceneSchema& s) {
 
 void declare_forcing(io::SceneSchema& s) {
   s.choice_of("forcing.type", ForcingType::none,
-           "body force: none, constant, or F(t) = force + amplitude sin(2 pi t / period) (eq. 102)")
+              "body force: none, constant, or F(t) = force + amplitude sin(2 pi t / period) (eq. 102)")
       .vector3("forcing.force", std::array<double, 3>{0, 0, 0}, "force density",
                "constant part of the body force density")
       .vector3("forcing.amplitude", std::array<double, 3>{0, 0, 0}, "force density",

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "app/commands.hpp"
 #include "app/build_info.hpp"
+#include "app/commands.hpp"
 #include "app/fluid_case.hpp"
 #include "app/fluid_scene.hpp"
 #include "app/run_outputs.hpp"
@@ -27,7 +27,8 @@ flow::Fluid make_fluid(const FluidCase& c) {
 
 io::RunDirectory create_run_directory(const CommandLine& cl, const io::Scene& scene) {
   if (cl.run_id && std::filesystem::exists(cl.results / scene.name() / *cl.run_id))
-    throw UsageError("--run-id " + *cl.run_id + ": the run folder " + (cl.results / scene.name() / *cl.run_id).string() +
+    throw UsageError("--run-id " + *cl.run_id + ": the run folder " +
+                     (cl.results / scene.name() / *cl.run_id).string() +
                      " exists already (choose another id or remove it)");
   try {
     return io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
@@ -39,8 +40,8 @@ io::RunDirectory create_run_directory(const CommandLine& cl, const io::Scene& sc
 void report_finished(const io::RunDirectory& run, const FluidCase& c, const LoopResult& r) {
   const double updates = double(c.cells()) * double(r.steps_done);
   const double mlups = r.seconds > 0 ? updates / r.seconds / 1e6 : 0;
-  fmt::print("biofsi: {}: {} steps of {} cells in {:.3g} s wall time: {:.3g} MLUPS ({} threads)\n",
-             run.root().string(), r.steps_done, c.cells(), r.seconds, mlups, omp_get_max_threads());
+  fmt::print("biofsi: {}: {} steps of {} cells in {:.3g} s wall time: {:.3g} MLUPS ({} threads)\n", run.root().string(),
+             r.steps_done, c.cells(), r.seconds, mlups, omp_get_max_threads());
 }
 
 int report_unstable(io::RunDirectory& run, const io::Scene& scene, const RunOutputs& outputs, const LoopResult& r) {

@@ -46,7 +46,8 @@ struct FieldBuffers {
   }
 
   std::vector<io::PointArray> arrays() const {
-    std::vector<io::PointArray> a = {io::PointArray::scalar("rho", rho), io::PointArray::vector("velocity", ux, uy, uz)};
+    std::vector<io::PointArray> a = {io::PointArray::scalar("rho", rho),
+                                     io::PointArray::vector("velocity", ux, uy, uz)};
     if (!tau.empty()) a.push_back(io::PointArray::scalar("tau", tau));
     return a;
   }
@@ -60,8 +61,8 @@ RunOutputs::RunOutputs(const io::RunDirectory& run, const FluidCase& c)
     probes_ = std::make_unique<io::CsvWriter>(run.path("probes.csv"), probe_columns(c.output.probes));
   if (c.output.wall_shear)
     wall_shear_ = std::make_unique<io::CsvWriter>(
-        run.path("wall_shear.csv"), std::vector<std::string>{"step", "zmin_shear_x", "zmin_shear_y", "zmax_shear_x",
-                                                             "zmax_shear_y"});
+        run.path("wall_shear.csv"),
+        std::vector<std::string>{"step", "zmin_shear_x", "zmin_shear_y", "zmax_shear_x", "zmax_shear_y"});
 }
 
 void RunOutputs::sample(const flow::Fluid& fluid) {

@@ -18,7 +18,7 @@
 namespace biofsi::app {
 
 class RunOutputs {
- public:
+public:
   // Opens the CSV files (headers only) in `run`.
   RunOutputs(const io::RunDirectory& run, const FluidCase& c);
 
@@ -29,7 +29,7 @@ class RunOutputs {
   std::optional<long> last_field_step() const { return last_field_step_; }
   std::filesystem::path last_field_file() const { return last_field_file_; }
 
- private:
+private:
   std::filesystem::path root_;
   const FluidCase& case_;
   std::unique_ptr<io::CsvWriter> probes_, wall_shear_;

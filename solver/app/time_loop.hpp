@@ -12,7 +12,7 @@ namespace biofsi::app {
 
 struct LoopResult {
   long steps_done = 0;
-  double seconds = 0;                         // wall time of the loop, outputs included
+  double seconds = 0;                            // wall time of the loop, outputs included
   std::optional<flow::Instability> instability;  // set when the run stopped unstable
   long unstable_step = 0;
 };

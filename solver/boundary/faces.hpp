@@ -21,15 +21,19 @@ inline constexpr std::array<Face, 6> all_faces = {Face::xmin, Face::xmax, Face::
 inline int axis_of(Face f) { return int(f) / 2; }
 inline bool is_max(Face f) { return int(f) % 2 == 1; }
 constexpr std::array<core::Named<Face>, 6> enum_table(Face) {
-  return {{{Face::xmin, "xmin"}, {Face::xmax, "xmax"}, {Face::ymin, "ymin"},
-           {Face::ymax, "ymax"}, {Face::zmin, "zmin"}, {Face::zmax, "zmax"}}};
+  return {{{Face::xmin, "xmin"},
+           {Face::xmax, "xmax"},
+           {Face::ymin, "ymin"},
+           {Face::ymax, "ymax"},
+           {Face::zmin, "zmin"},
+           {Face::zmax, "zmax"}}};
 }
 
 enum class Type {
   periodic,
-  bounce_back,      // half-way; with wall_velocity != 0 the moving wall of eq. 28
-  symmetry,         // free slip, specular reflection
-  neem_velocity,    // Guo's non-equilibrium extrapolation, prescribed velocity
+  bounce_back,    // half-way; with wall_velocity != 0 the moving wall of eq. 28
+  symmetry,       // free slip, specular reflection
+  neem_velocity,  // Guo's non-equilibrium extrapolation, prescribed velocity
   zou_he_velocity,
   zou_he_pressure,
   outflow_neumann,
@@ -67,8 +71,8 @@ inline bool reads_density(Type t) { return core::row_of(t).reads_density; }
 struct FaceCondition {
   Type type = Type::periodic;
   std::array<double, 3> velocity{0, 0, 0};  // wall / inlet velocity (lattice units)
-  double density = 1.0;                      // wall density rho_w (eq. 28) or outlet density
-  double convective_velocity = -1;           // U of eq. 44; < 0: mean normal velocity upstream
+  double density = 1.0;                     // wall density rho_w (eq. 28) or outlet density
+  double convective_velocity = -1;          // U of eq. 44; < 0: mean normal velocity upstream
 };
 
 using FaceConditions = std::array<FaceCondition, 6>;

@@ -10,15 +10,14 @@ using lattice::Q;
 namespace {
 
 struct Resolved {
-  int x[3];            // source node of the previous step's outgoing population
-  int direction;       // its direction
+  int x[3];       // source node of the previous step's outgoing population
+  int direction;  // its direction
   double increment;
 };
 
 // Where the population entering node x along c_i comes from; nullopt if it
 // crosses an on-node face (rebuilt there) or stays inside the box.
-std::optional<Resolved> resolve(const int x[3], int i, const int n[3],
-                                const FaceConditions& faces) {
+std::optional<Resolved> resolve(const int x[3], int i, const int n[3], const FaceConditions& faces) {
   int s[3];
   Face crossed[3];
   int ncrossed = 0;
@@ -34,8 +33,7 @@ std::optional<Resolved> resolve(const int x[3], int i, const int n[3],
     if (fc.type != Type::bounce_back) continue;
     const auto& U = fc.velocity;
     const double cu = c[i][0] * U[0] + c[i][1] * U[1] + c[i][2] * U[2];
-    return Resolved{{x[0], x[1], x[2]}, lattice::opposite[i],
-                    2.0 * lattice::w[i] * fc.density * cu / lattice::cs2};
+    return Resolved{{x[0], x[1], x[2]}, lattice::opposite[i], 2.0 * lattice::w[i] * fc.density * cu / lattice::cs2};
   }
   int j = i;
   for (int k = 0; k < ncrossed; ++k) {
@@ -60,8 +58,7 @@ LinkLists build_links(const lbm::LatticeStorage& st, const FaceConditions& faces
   for (int z = 0; z < e.nz; ++z)
     for (int y = 0; y < e.ny; ++y)
       for (int x = 0; x < e.nx; ++x) {
-        const bool surface = x == 0 || y == 0 || z == 0 || x == e.nx - 1 || y == e.ny - 1 ||
-                             z == e.nz - 1;
+        const bool surface = x == 0 || y == 0 || z == 0 || x == e.nx - 1 || y == e.ny - 1 || z == e.nz - 1;
         if (!surface) continue;
         const int p[3] = {x, y, z};
         for (int i = 1; i < Q; ++i) {
@@ -70,9 +67,8 @@ LinkLists build_links(const lbm::LatticeStorage& st, const FaceConditions& faces
           const auto dst = st.index(x, y, z), src = st.index(r->x[0], r->x[1], r->x[2]);
           // The source is what the previous step (parity 1 - p) wrote.
           for (int parity = 0; parity < 2; ++parity)
-            lists.parity[parity].push_back({st.incoming_index(dst, i, parity),
-                                            st.outgoing_index(src, r->direction, 1 - parity),
-                                            r->increment});
+            lists.parity[parity].push_back(
+                {st.incoming_index(dst, i, parity), st.outgoing_index(src, r->direction, 1 - parity), r->increment});
         }
       }
   return lists;

@@ -20,7 +20,7 @@ namespace biofsi::boundary {
 struct Link {
   std::ptrdiff_t destination;  // flat index into the storage (slot * padded + cell)
   std::ptrdiff_t source;
-  double increment;            // the moving-wall term of eq. 28, else 0
+  double increment;  // the moving-wall term of eq. 28, else 0
 };
 
 struct LinkLists {
@@ -33,13 +33,11 @@ inline void apply_links(lbm::LatticeStorage& storage, const std::vector<Link>& l
   double* data = &storage.at(0);
   const std::ptrdiff_t n = std::ptrdiff_t(links.size());
   if (n <= 8192) {  // no OpenMP region at all for small lists (see flow/fluid.cpp)
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-      data[links[k].destination] = data[links[k].source] + links[k].increment;
+    for (std::ptrdiff_t k = 0; k < n; ++k) data[links[k].destination] = data[links[k].source] + links[k].increment;
     return;
   }
 #pragma omp parallel for
-  for (std::ptrdiff_t k = 0; k < n; ++k)
-    data[links[k].destination] = data[links[k].source] + links[k].increment;
+  for (std::ptrdiff_t k = 0; k < n; ++k) data[links[k].destination] = data[links[k].source] + links[k].increment;
 }
 
 }  // namespace biofsi::boundary

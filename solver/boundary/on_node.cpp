@@ -78,8 +78,7 @@ void neem_velocity(Populations& f, const Populations& neighbour, const Vec3& u_w
   const Vec3 j = lattice::momentum(neighbour);
   const Vec3 u_n{j[0] / rho_n, j[1] / rho_n, j[2] / rho_n};
   for (int i = 0; i < Q; ++i)
-    f[i] = lattice::equilibrium(i, rho_n, u_wall) +
-           (neighbour[i] - lattice::equilibrium(i, rho_n, u_n));
+    f[i] = lattice::equilibrium(i, rho_n, u_wall) + (neighbour[i] - lattice::equilibrium(i, rho_n, u_n));
 }
 
 void outflow_neumann(Populations& f, Face face, const Populations& inner1) {
@@ -87,37 +86,47 @@ void outflow_neumann(Populations& f, Face face, const Populations& inner1) {
     if (normal_component(face, i) > 0) f[i] = inner1[i];
 }
 
-void outflow_extrapolation(Populations& f, Face face, const Populations& inner1,
-                           const Populations& inner2) {
+void outflow_extrapolation(Populations& f, Face face, const Populations& inner1, const Populations& inner2) {
   for (int i = 0; i < Q; ++i)
     if (normal_component(face, i) > 0) f[i] = 2.0 * inner1[i] - inner2[i];
 }
 
-void outflow_convective(Populations& f, Face face, const Populations& previous,
-                        const Populations& inner1, double alpha) {
+void outflow_convective(Populations& f, Face face, const Populations& previous, const Populations& inner1,
+                        double alpha) {
   for (int i = 0; i < Q; ++i)
     if (normal_component(face, i) > 0) f[i] = (previous[i] + alpha * inner1[i]) / (1.0 + alpha);
 }
 
 void rebuild_site(Populations& f, OnNodeSite& site, const Populations& inner1, const Populations& inner2) {
   switch (site.type) {
-    case Type::zou_he_velocity: zou_he_velocity(f, site.face, site.velocity); break;
-    case Type::zou_he_pressure: zou_he_pressure(f, site.face, site.density); break;
-    case Type::neem_velocity: neem_velocity(f, inner1, site.velocity); break;
-    case Type::outflow_neumann: outflow_neumann(f, site.face, inner1); break;
-    case Type::outflow_extrapolation: outflow_extrapolation(f, site.face, inner1, inner2); break;
-    case Type::outflow_convective: {
-      // alpha = U dt/dx (eq. 43-44), U given or the inner node's normal speed.
-      double U = site.convective_velocity;
-      if (U < 0) U = std::abs(lbm::cell_moments<false>(inner1.data(), nullptr).u[axis_of(site.face)]);
-      outflow_convective(f, site.face, site.has_previous ? site.previous : inner1, inner1, U);
-      site.previous = f;
-      site.has_previous = true;
-      break;
-    }
-    case Type::periodic:  // link conditions have no on-node sites; listed, not defaulted,
-    case Type::bounce_back:  // so that -Wswitch names a new condition left without a case
-    case Type::symmetry: break;
+  case Type::zou_he_velocity:
+    zou_he_velocity(f, site.face, site.velocity);
+    break;
+  case Type::zou_he_pressure:
+    zou_he_pressure(f, site.face, site.density);
+    break;
+  case Type::neem_velocity:
+    neem_velocity(f, inner1, site.velocity);
+    break;
+  case Type::outflow_neumann:
+    outflow_neumann(f, site.face, inner1);
+    break;
+  case Type::outflow_extrapolation:
+    outflow_extrapolation(f, site.face, inner1, inner2);
+    break;
+  case Type::outflow_convective: {
+    // alpha = U dt/dx (eq. 43-44), U given or the inner node's normal speed.
+    double U = site.convective_velocity;
+    if (U < 0) U = std::abs(lbm::cell_moments<false>(inner1.data(), nullptr).u[axis_of(site.face)]);
+    outflow_convective(f, site.face, site.has_previous ? site.previous : inner1, inner1, U);
+    site.previous = f;
+    site.has_previous = true;
+    break;
+  }
+  case Type::periodic:     // link conditions have no on-node sites; listed, not defaulted,
+  case Type::bounce_back:  // so that -Wswitch names a new condition left without a case
+  case Type::symmetry:
+    break;
   }
 }
 

@@ -31,10 +31,9 @@ void neem_velocity(Populations& f, const Populations& neighbour, const Vec3& u_w
 // f = 2 f_1 - f_2 (eq. 45); convective f = (f_prev + a f_1)/(1 + a) (eq. 44),
 // where f_1, f_2 are the first and second nodes inward.
 void outflow_neumann(Populations& f, Face face, const Populations& inner1);
-void outflow_extrapolation(Populations& f, Face face, const Populations& inner1,
-                           const Populations& inner2);
-void outflow_convective(Populations& f, Face face, const Populations& previous,
-                        const Populations& inner1, double alpha);
+void outflow_extrapolation(Populations& f, Face face, const Populations& inner1, const Populations& inner2);
+void outflow_convective(Populations& f, Face face, const Populations& previous, const Populations& inner1,
+                        double alpha);
 
 // One boundary node of an on-node face: its cell and first and second nodes inward (storage
 // indices), what its face prescribes, and the history the convective outflow keeps (saved in

@@ -37,8 +37,7 @@ void read_matrix(std::ifstream& in, Eigen::Matrix3Xd& m, const std::filesystem::
 }
 }  // namespace
 
-CiliumChannel::CiliumChannel(const PhysicalParameters& physical, const Resolution& resolution,
-                             Footprint without_cilium)
+CiliumChannel::CiliumChannel(const PhysicalParameters& physical, const Resolution& resolution, Footprint without_cilium)
     : physical_(physical), setup_(lattice_setup(physical, resolution)) {
   if (!physical.with_cilium && without_cilium == Footprint::column) setup_.extent.nx = setup_.extent.ny = 1;
   fluid_ = std::make_unique<flow::Fluid>(fluid_setup(setup_, resolution, physical.with_cilium));

@@ -30,9 +30,9 @@ struct EquilibriumOptions {
   // fixed point, where an exact flow is wasted).
   double load_floor = 1e-7, load_factor = 0.01;
   double relaxation = 1.0;
-  double max_update = 1.0;   // largest point displacement per update, in L
+  double max_update = 1.0;  // largest point displacement per update, in L
   int max_iterations = 200;
-  bool progress = false;     // one line per iteration on stderr
+  bool progress = false;  // one line per iteration on stderr
 };
 
 struct EquilibriumIteration {

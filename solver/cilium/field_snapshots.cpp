@@ -8,8 +8,7 @@
 namespace biofsi::cilium {
 
 FieldSnapshots::FieldSnapshots(std::filesystem::path directory, int per_period, int samples_per_period)
-    : directory_(std::move(directory)),
-      per_period_(per_period),
+    : directory_(std::move(directory)), per_period_(per_period),
       stride_(per_period > 0 ? samples_per_period / per_period : 1) {}
 
 void FieldSnapshots::start_cycle() {

@@ -28,9 +28,12 @@ int cells(double metres, double dx, const char* name) {
 
 double PhysicalParameters::effective_alpha() const {
   switch (spring_quadratic) {
-    case SpringQuadratic::as_printed: return spring_alpha;
-    case SpringQuadratic::stiffening: return std::abs(spring_alpha);
-    case SpringQuadratic::none: return 0.0;
+  case SpringQuadratic::as_printed:
+    return spring_alpha;
+  case SpringQuadratic::stiffening:
+    return std::abs(spring_alpha);
+  case SpringQuadratic::none:
+    return 0.0;
   }
   return spring_alpha;
 }
@@ -38,9 +41,12 @@ double PhysicalParameters::effective_alpha() const {
 double PhysicalParameters::rho_d() const {
   const double area = std::numbers::pi * cilium_diameter * cilium_diameter / 4;
   switch (linear_density) {
-    case LinearDensity::excess: return (cilium_density - fluid_density) * area;
-    case LinearDensity::printed: return 8.72e-12;  // Table 4.1 as printed
-    case LinearDensity::total: return cilium_density * area;
+  case LinearDensity::excess:
+    return (cilium_density - fluid_density) * area;
+  case LinearDensity::printed:
+    return 8.72e-12;  // Table 4.1 as printed
+  case LinearDensity::total:
+    return cilium_density * area;
   }
   return 0;
 }
@@ -64,16 +70,21 @@ double PhysicalParameters::frequency() const {
 }
 
 void PhysicalParameters::validate() const {
-  for (auto [name, v] : {std::pair{"plate_distance", plate_distance}, {"cilium_length", cilium_length},
-                         {"cilium_diameter", cilium_diameter}, {"spacing_x", spacing_x},
-                         {"spacing_y", spacing_y}, {"fluid_density", fluid_density},
-                         {"viscosity", viscosity}, {"bending", bending}, {"stretching", stretching},
+  for (auto [name, v] : {std::pair{"plate_distance", plate_distance},
+                         {"cilium_length", cilium_length},
+                         {"cilium_diameter", cilium_diameter},
+                         {"spacing_x", spacing_x},
+                         {"spacing_y", spacing_y},
+                         {"fluid_density", fluid_density},
+                         {"viscosity", viscosity},
+                         {"bending", bending},
+                         {"stretching", stretching},
                          {"reynolds_peak", reynolds_peak}})
     require(std::isfinite(v) && v > 0, name, v, "(0, inf)");
   require(std::isfinite(power_law_index) && power_law_index > 0, "power_law_index", power_law_index, "(0, inf)");
   require(std::isfinite(womersley) && womersley >= 0, "womersley", womersley, "[0, inf) (0 = steady)");
-  require(cilium_density > fluid_density || linear_density != LinearDensity::excess, "cilium_density",
-          cilium_density, "(fluid_density, inf) with the excess linear density (eq. 50 needs rho_d > 0)");
+  require(cilium_density > fluid_density || linear_density != LinearDensity::excess, "cilium_density", cilium_density,
+          "(fluid_density, inf) with the excess linear density (eq. 50 needs rho_d > 0)");
   require(cilium_length < 0.5 * plate_distance, "cilium_length", cilium_length,
           "(0, D/2): the cilium must fit below the symmetry plane");
 }
@@ -82,8 +93,8 @@ LatticeSetup lattice_setup(const PhysicalParameters& p, const Resolution& r) {
   p.validate();
   require(r.cells_per_length >= 4, "cells_per_length", r.cells_per_length, "[4, inf)");
   require(r.tau > 0.5, "tau", r.tau, "(0.5, inf)");
-  const auto u = units::LatticeUnits::from_tau({p.cilium_length, double(r.cells_per_length)},
-                                               p.viscosity, p.fluid_density, r.tau);
+  const auto u =
+      units::LatticeUnits::from_tau({p.cilium_length, double(r.cells_per_length)}, p.viscosity, p.fluid_density, r.tau);
   LatticeSetup s{u, {}, 0, 0, 0, 1, lbm::Viscosity::newtonian, lbm::PowerLaw{}, structure::FilamentParameters{}};
   const double dx = u.dx();
   s.extent = {cells(p.spacing_x, dx, "L_d"), cells(p.spacing_y, dx, "W_d"),

@@ -30,11 +30,11 @@
 //  * ds = dx (thesis 3.4: "Delta s is set equal to the Delta x").
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "lbm/lattice_storage.hpp"
 #include "lbm/model.hpp"
 #include "structure/filament.hpp"
 #include "units/lattice_units.hpp"
-#include "core/enum_names.hpp"
 
 namespace biofsi::cilium {
 
@@ -57,36 +57,36 @@ struct PhysicalParameters {       // SI; defaults: Table 4.1 and the baseline of
   double plate_distance = 24e-6;  // D [m]
   double cilium_length = 6e-6;    // L [m] (L* = 1/4)
   double cilium_diameter = 0.2e-6;
-  double spacing_x = 12e-6;       // L_d [m] (L_d* = 2)
-  double spacing_y = 4.8e-6;      // W_d [m] (W_d* = 0.8)
-  double fluid_density = 1000;    // rho_f [kg/m^3]
-  double cilium_density = 1110;   // rho_c [kg/m^3]
-  double viscosity = 1.2e-6;      // nu [m^2/s]
-  double bending = 1.5e-23;       // K_b [N m^2]
-  double spring_k = 4.6e-12;      // k [N/rad] (Resnick)
-  double spring_alpha = -1e-10;   // alpha [N/rad^2] (Resnick)
+  double spacing_x = 12e-6;      // L_d [m] (L_d* = 2)
+  double spacing_y = 4.8e-6;     // W_d [m] (W_d* = 0.8)
+  double fluid_density = 1000;   // rho_f [kg/m^3]
+  double cilium_density = 1110;  // rho_c [kg/m^3]
+  double viscosity = 1.2e-6;     // nu [m^2/s]
+  double bending = 1.5e-23;      // K_b [N m^2]
+  double spring_k = 4.6e-12;     // k [N/rad] (Resnick)
+  double spring_alpha = -1e-10;  // alpha [N/rad^2] (Resnick)
   structure::SpringUnits spring_units = structure::SpringUnits::ForceAtLength;
   SpringQuadratic spring_quadratic = SpringQuadratic::stiffening;
   LinearDensity linear_density = LinearDensity::excess;
-  double stretching = 1e-7;       // K_s [N]
-  double reynolds_peak = 0.2;     // Re_peak (eq. 100); Re_PL (eq. 114) when power_law_index != 1
+  double stretching = 1e-7;    // K_s [N]
+  double reynolds_peak = 0.2;  // Re_peak (eq. 100); Re_PL (eq. 114) when power_law_index != 1
   // Chapter 5: nu = m gammadot^(n-1) (eq. 108). Choice (the thesis keeps "the other
   // physical parameters the same as the Newtonian case"): u0 = Re nu / D and f (Wo) use
   // the Newtonian nu above for every n, m follows from eq. 114 (m = u0^(2-n) D^n / Re_PL,
   // = nu at n = 1) and A from the steady profile eq. 115 with its centre velocity u0.
   double power_law_index = 1.0;
-  double womersley = 0.6;         // Wo (eq. 100); 0 = steady drive
-  bool with_cilium = true;        // false: the reference channel without it
+  double womersley = 0.6;   // Wo (eq. 100); 0 = steady drive
+  bool with_cilium = true;  // false: the reference channel without it
 
   double radius() const { return 0.5 * cilium_diameter; }
-  double effective_alpha() const;              // alpha after spring_quadratic
-  double rho_d() const;                        // kg/m, by `linear_density`
-  double peak_velocity() const;                // u0 = Re nu / D
-  double drive_amplitude() const;              // A = 8 rho u0 nu / D^2 [Pa/m]
-  double frequency() const;                    // f = Wo^2 nu / (2 pi D^2) [Hz], 0 if steady
+  double effective_alpha() const;  // alpha after spring_quadratic
+  double rho_d() const;            // kg/m, by `linear_density`
+  double peak_velocity() const;    // u0 = Re nu / D
+  double drive_amplitude() const;  // A = 8 rho u0 nu / D^2 [Pa/m]
+  double frequency() const;        // f = Wo^2 nu / (2 pi D^2) [Hz], 0 if steady
   bool power_law() const { return power_law_index != 1.0; }
-  double consistency() const;                  // m of eq. 108 [m^2 s^(n-2)] (= nu at n = 1)
-  void validate() const;                       // std::invalid_argument naming the parameter
+  double consistency() const;                                  // m of eq. 108 [m^2 s^(n-2)] (= nu at n = 1)
+  void validate() const;                                       // std::invalid_argument naming the parameter
   bool operator==(const PhysicalParameters&) const = default;  // the same case
 };
 
@@ -96,8 +96,8 @@ struct Resolution {
   // their bounds (validate_cilium_tau; reproductions/chapter4/levers/README.md).
   double tau = 2.0;
   lbm::Collision collision = lbm::Collision::mrt;
-  bool mrt_magic = true;      // exact half-way wall for any tau (INTERPRETATIONS.md:
-                              // LBM: MRT relaxation rates and the magic wall)
+  bool mrt_magic = true;  // exact half-way wall for any tau (INTERPRETATIONS.md:
+                          // LBM: MRT relaxation rates and the magic wall)
   // Lower bound of the delta width h, in cilium lengths L (0: none, h = max(radius, dx)).
   // A grid study sets it to hold h fixed in L, so that every grid discretises the same
   // diffuse cilium (validation/cilium_grid).
@@ -113,7 +113,7 @@ struct LatticeSetup {
   double peak_velocity = 0;    // u0
   double h = 1;                // delta width, cells
   lbm::Viscosity viscosity = lbm::Viscosity::newtonian;
-  lbm::PowerLaw power_law;     // lattice units, when viscosity = power_law
+  lbm::PowerLaw power_law;  // lattice units, when viscosity = power_law
   structure::FilamentParameters filament;
 };
 

@@ -16,19 +16,20 @@ namespace biofsi::cilium {
 void StudyControl::validate() const {
   auto fail = [](const std::string& what) { throw std::invalid_argument("study control: " + what); };
   if (min_periods < 1 || max_periods < min_periods)
-    fail("need 1 <= min_periods <= max_periods (got " + std::to_string(min_periods) + ", " + std::to_string(max_periods) + ")");
+    fail("need 1 <= min_periods <= max_periods (got " + std::to_string(min_periods) + ", " +
+         std::to_string(max_periods) + ")");
   if (!(periodic_tolerance > 0)) fail("periodic_tolerance must be > 0");
   if (samples_per_period < 8 || samples_per_period % 2 != 0)
     fail("samples_per_period = " + std::to_string(samples_per_period) + " must be even and >= 8");
   if (profiles_per_period < 1 || profiles_per_period > samples_per_period)
     fail("profiles_per_period must be in [1, samples_per_period]");
   if (fields_per_period < 0 || (fields_per_period > 0 && samples_per_period % fields_per_period != 0))
-    fail("fields_per_period = " + std::to_string(fields_per_period) + " must be 0 or divide samples_per_period = " +
-         std::to_string(samples_per_period));
+    fail("fields_per_period = " + std::to_string(fields_per_period) +
+         " must be 0 or divide samples_per_period = " + std::to_string(samples_per_period));
 }
 
-StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution,
-                      const StudyControl& control, const std::filesystem::path& out) {
+StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution, const StudyControl& control,
+                      const std::filesystem::path& out) {
   control.validate();
   if (!physical.with_cilium) throw std::invalid_argument("run_study: the study needs the cilium (with_cilium)");
   if (physical.womersley <= 0) throw std::invalid_argument("run_study: needs an oscillating drive (womersley > 0)");
@@ -37,7 +38,8 @@ StudyResult run_study(const PhysicalParameters& physical, const Resolution& reso
   const StudyProgress start = begin_study(physical, control, channels, out);
   SampleWriters writers(out, channels, control.samples_per_period, control.fields_per_period, control.resume);
   const auto& setup = channels.channel.setup();
-  io::ProgressLine progress("cilium Re=" + std::to_string(physical.reynolds_peak) + " Wo=" + std::to_string(physical.womersley),
+  io::ProgressLine progress("cilium Re=" + std::to_string(physical.reynolds_peak) +
+                                " Wo=" + std::to_string(physical.womersley),
                             std::uint64_t(std::ceil(control.max_periods * setup.period)), stderr,
                             control.progress ? std::nullopt : std::optional(io::ProgressStyle::off));
   CycleSampler sampler(channels, control.samples_per_period, control.profiles_per_period);

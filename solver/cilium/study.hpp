@@ -31,9 +31,9 @@ struct StudyControl {
   double periodic_tolerance = 0.01;  // of the tip-deflection amplitude
   int samples_per_period = 100;      // even (the stroke symmetry pairs t and t + T/2)
   int profiles_per_period = 10;
-  int fields_per_period = 4;         // VTK flow snapshots per cycle (0: none); divides samples_per_period
-  bool reference = true;             // run the no-cilium channel beside it
-  bool progress = true;              // a progress line on stderr (redrawn on a terminal, a line a minute in a log)
+  int fields_per_period = 4;  // VTK flow snapshots per cycle (0: none); divides samples_per_period
+  bool reference = true;      // run the no-cilium channel beside it
+  bool progress = true;       // a progress line on stderr (redrawn on a terminal, a line a minute in a log)
   // Every cycle ends with a checkpoint in out/checkpoint/ (both channels, the
   // cycle count, the last cycle's tip trajectory). resume = true continues
   // from it: series.csv keeps the rows of the checkpointed cycles and the run
@@ -59,7 +59,7 @@ struct StudyResult {
   double seconds = 0;
 };
 
-StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution,
-                      const StudyControl& control, const std::filesystem::path& out);
+StudyResult run_study(const PhysicalParameters& physical, const Resolution& resolution, const StudyControl& control,
+                      const std::filesystem::path& out);
 
 }  // namespace biofsi::cilium

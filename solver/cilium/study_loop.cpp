@@ -29,9 +29,7 @@ void step_to(StudyChannels& channels, long target, io::ProgressLine& progress) {
 
 PeriodicStop::PeriodicStop(int min_periods, int max_periods, double periodic_tolerance,
                            std::function<void(const StudyProgress&)> checkpoint)
-    : min_periods_(min_periods),
-      max_periods_(max_periods),
-      tolerance_(periodic_tolerance),
+    : min_periods_(min_periods), max_periods_(max_periods), tolerance_(periodic_tolerance),
       checkpoint_(std::move(checkpoint)) {}
 
 std::optional<StudyEnd> PeriodicStop::end_of_cycle(const StudyProgress& now, double change) {

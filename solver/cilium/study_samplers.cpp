@@ -14,11 +14,9 @@ std::vector<double> Cycle::column(double CiliumSample::*measure) const {
 }
 
 CycleSampler::CycleSampler(const StudyChannels& channels, int samples_per_period, int profiles_per_period)
-    : channels_(channels),
-      steps_per_period_(channels.channel.setup().period),
+    : channels_(channels), steps_per_period_(channels.channel.setup().period),
       stress_scale_(channels.channel.setup().units.scale(units::dim::pressure)),
-      drive_amplitude_(channels.channel.setup().drive_amplitude),
-      samples_per_period_(samples_per_period),
+      drive_amplitude_(channels.channel.setup().drive_amplitude), samples_per_period_(samples_per_period),
       profile_stride_(std::max(1, samples_per_period / profiles_per_period)) {}
 
 StudySample CycleSampler::sample(int k) {
@@ -29,10 +27,10 @@ StudySample CycleSampler::sample(int k) {
   s.cilium = sample_cilium(channel.filament(), T);
   const auto wss_field = analysis::wall_shear(channel.fluid(), boundary::Face::zmin);
   s.wss = wss_field.mean_magnitude() * stress_scale_;
-  s.wss_reference = channels_.reference
-                        ? analysis::wall_shear(channels_.reference->fluid(), boundary::Face::zmin).mean_magnitude() *
-                              stress_scale_
-                        : NAN;
+  s.wss_reference =
+      channels_.reference
+          ? analysis::wall_shear(channels_.reference->fluid(), boundary::Face::zmin).mean_magnitude() * stress_scale_
+          : NAN;
   s.drive = channel.drive(channel.step_count()) / drive_amplitude_;
   cycle_.samples.push_back(s.cilium);
   cycle_.t.push_back(s.t);

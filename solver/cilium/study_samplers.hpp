@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 
 #include "analysis/wall_shear.hpp"
-#include "cilium/study_channels.hpp"
 #include "cilium/measures.hpp"
+#include "cilium/study_channels.hpp"
 
 namespace biofsi::cilium {
 
@@ -25,7 +25,7 @@ struct Cycle {  // the samples of one period
   std::vector<CiliumSample> samples;
   std::vector<double> t, drive, wss, wss_ref;  // per sample, beside the cilium's measures
   analysis::OsiAccumulator osi;
-  std::vector<double> profile_times;           // t of the snapshots
+  std::vector<double> profile_times;  // t of the snapshots
   std::vector<Eigen::Matrix3Xd> profiles;
   // One measure of every sample, e.g. column(&CiliumSample::height).
   std::vector<double> column(double CiliumSample::*measure) const;

@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "cilium/study.hpp"
-#include "cilium/study_checkpoint.hpp"
 #include "cilium/study_channels.hpp"
+#include "cilium/study_checkpoint.hpp"
 
 namespace biofsi::cilium {
 

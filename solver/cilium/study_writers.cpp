@@ -4,8 +4,7 @@ namespace biofsi::cilium {
 
 SampleWriters::SampleWriters(const std::filesystem::path& out, const StudyChannels& channels, int samples_per_period,
                              int fields_per_period, bool resume)
-    : channels_(channels),
-      samples_per_period_(samples_per_period),
+    : channels_(channels), samples_per_period_(samples_per_period),
       series_(out / "series.csv",
               {"cycle", "t_over_T", "drive_over_A", "tip_deflection_over_L", "tip_angular_speed_rad_per_T",
                "height_over_L", "basal_angle_deg", "max_curvature_L", "mts_location_over_L", "curvature_A_L",
@@ -30,8 +29,8 @@ void write_profiles(const std::filesystem::path& file, const Cycle& c, double L)
   for (std::size_t k = 0; k < c.profiles.size(); ++k) {
     const auto& x = c.profiles[k];
     for (Eigen::Index i = 0; i < x.cols(); ++i)
-      w.row({c.profile_times[k], double(i) / double(x.cols() - 1), (x(0, i) - x(0, 0)) / L,
-             (x(1, i) - x(1, 0)) / L, (x(2, i) - x(2, 0)) / L});
+      w.row({c.profile_times[k], double(i) / double(x.cols() - 1), (x(0, i) - x(0, 0)) / L, (x(1, i) - x(1, 0)) / L,
+             (x(2, i) - x(2, 0)) / L});
   }
 }
 

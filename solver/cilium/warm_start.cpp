@@ -100,8 +100,8 @@ lattice::Populations populations_of(const CellState& c, const units::LatticeUnit
     const auto& ci = lattice::c[std::size_t(i)];
     const double cx = ci[0], cy = ci[1], cz = ci[2];
     // Q_i:Pi with Pi traceless: the c_s^2 delta part drops out.
-    const double qpi = cx * cx * pi[0] + cy * cy * pi[1] + cz * cz * pi[2] +
-                       2 * (cx * cy * pi[3] + cy * cz * pi[4] + cx * cz * pi[5]);
+    const double qpi =
+        cx * cx * pi[0] + cy * cy * pi[1] + cz * cz * pi[2] + 2 * (cx * cy * pi[3] + cy * cz * pi[4] + cx * cz * pi[5]);
     f[std::size_t(i)] += lattice::w[std::size_t(i)] * qpi / (2 * cs2 * cs2);
   }
   return f;
@@ -176,8 +176,7 @@ void resample_filament(const CiliumChannel& source, CiliumChannel& target) {
 void warm_start(const CiliumChannel& source, CiliumChannel& target) {
   if (!(source.physical() == target.physical()))
     throw std::invalid_argument("warm start: the source run is another case (its physical parameters differ)");
-  if (source.setup().period <= 0)
-    throw std::invalid_argument("warm start: needs an oscillating drive (womersley > 0)");
+  if (source.setup().period <= 0) throw std::invalid_argument("warm start: needs an oscillating drive (womersley > 0)");
   resample_fluid(source, target);
   if (target.has_cilium()) resample_filament(source, target);
 }

@@ -71,8 +71,7 @@ template <class E>
 E from_string(std::string_view name, std::string_view what) {
   for (const auto& entry : table_of<E>())
     if (entry.name == name) return entry.value;
-  throw std::invalid_argument(std::string(what) + " '" + std::string(name) + "' is not one of " +
-                              choices_text<E>());
+  throw std::invalid_argument(std::string(what) + " '" + std::string(name) + "' is not one of " + choices_text<E>());
 }
 
 // Every value of E, in table order (loops over all models, compile-time dispatch tables).

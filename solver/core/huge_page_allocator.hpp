@@ -37,7 +37,9 @@ struct HugePageAllocator {
   void deallocate(T* p, std::size_t) noexcept { std::free(p); }
 
   template <class U>
-  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+  bool operator==(const HugePageAllocator<U>&) const noexcept {
+    return true;
+  }
 };
 
 }  // namespace biofsi::core

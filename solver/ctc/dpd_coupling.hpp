@@ -17,15 +17,13 @@
 namespace biofsi::ctc {
 
 // Appends one particle per vertex (at rest, of the given type) and returns their ids.
-std::vector<std::uint32_t> add_vertex_particles(dpd::Particles& particles,
-                                                const Eigen::Matrix3Xd& vertices, int type);
+std::vector<std::uint32_t> add_vertex_particles(dpd::Particles& particles, const Eigen::Matrix3Xd& vertices, int type);
 
 // Vertex positions, column k from the particle with id ids[k].
-Eigen::Matrix3Xd gather_positions(const dpd::Particles& particles,
-                                  const std::vector<std::uint32_t>& ids);
+Eigen::Matrix3Xd gather_positions(const dpd::Particles& particles, const std::vector<std::uint32_t>& ids);
 // The same, each vertex moved by whole periods to the minimum image of vertex 0.
-Eigen::Matrix3Xd positions_unwrapped(const dpd::Particles& particles,
-                                     const std::vector<std::uint32_t>& ids, const dpd::Box& box);
+Eigen::Matrix3Xd positions_unwrapped(const dpd::Particles& particles, const std::vector<std::uint32_t>& ids,
+                                     const dpd::Box& box);
 
 // particles.f[id of vertex k] += forces.col(k).
 void add_forces_to_particles(dpd::Particles& particles, const std::vector<std::uint32_t>& ids,

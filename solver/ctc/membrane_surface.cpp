@@ -10,8 +10,7 @@ namespace biofsi::ctc {
 
 // Ericson, Real-Time Collision Detection (2005), 5.1.5: the Voronoi regions of the
 // vertices, edges and face, in that order.
-Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
-                               Vec3& w) {
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3& w) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return w = Vec3(1, 0, 0), a;

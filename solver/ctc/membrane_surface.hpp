@@ -25,10 +25,10 @@ namespace biofsi::ctc {
 using Vec3 = Eigen::Vector3d;
 
 struct SurfacePoint {
-  Vec3 point;            // closest point on the membrane
-  Vec3 normal;           // interpolated outward unit normal there
-  Vec3 velocity;         // interpolated membrane velocity there
-  double distance = 0;   // signed: > 0 outside the cell, < 0 inside
+  Vec3 point;           // closest point on the membrane
+  Vec3 normal;          // interpolated outward unit normal there
+  Vec3 velocity;        // interpolated membrane velocity there
+  double distance = 0;  // signed: > 0 outside the cell, < 0 inside
 };
 
 class MembraneSurface {
@@ -69,7 +69,6 @@ private:
 };
 
 // Closest point on triangle (a, b, c) to p; returns it and its barycentric weights.
-Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c,
-                               Vec3& weights);
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3& weights);
 
 }  // namespace biofsi::ctc

@@ -11,8 +11,7 @@ using Vec3 = Eigen::Vector3d;
 
 // Grid cells of one r_c: a swept triangle (edge ~0.3, moved < 0.1 per step) spans one to
 // eight of them, a particle's path one or two.
-MembraneSweep::MembraneSweep(const membrane::TriangleMesh& mesh)
-    : triangles_(mesh.triangles()), grid_(1.0) {
+MembraneSweep::MembraneSweep(const membrane::TriangleMesh& mesh) : triangles_(mesh.triangles()), grid_(1.0) {
   update(mesh.vertices(), mesh.vertices(), 1.0);
 }
 
@@ -22,8 +21,7 @@ void MembraneSweep::update(const Eigen::Matrix3Xd& start, const Eigen::Matrix3Xd
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
     Vec3 lo = start.col(triangles_[t][0]), hi = lo;
     for (int k : triangles_[t])
-      for (const Eigen::Matrix3Xd* x : {&start, &end})
-        lo = lo.cwiseMin(x->col(k)), hi = hi.cwiseMax(x->col(k));
+      for (const Eigen::Matrix3Xd* x : {&start, &end}) lo = lo.cwiseMin(x->col(k)), hi = hi.cwiseMax(x->col(k));
     lower[t] = lo.array() - on_triangle, upper[t] = hi.array() + on_triangle;
   }
   grid_.build(lower, upper);
@@ -54,14 +52,12 @@ Vec3 MembraneSweep::unit_normal(int triangle, double t, int side) const {
 
 MembraneSweep::Hit MembraneSweep::first_hit(const Vec3& q0, const Vec3& q1, double t0, int side,
                                             std::vector<int>& candidates) const {
-  grid_.overlapping(q0.cwiseMin(q1).array() - on_triangle, q0.cwiseMax(q1).array() + on_triangle,
-                    candidates);
+  grid_.overlapping(q0.cwiseMin(q1).array() - on_triangle, q0.cwiseMax(q1).array() + on_triangle, candidates);
   Hit best;
   best.contact.tau = INFINITY;
-  for (int t : candidates) { // ascending: the lowest triangle wins a tie, on any thread count
+  for (int t : candidates) {  // ascending: the lowest triangle wins a tie, on any thread count
     SweptContact c;
-    if (earliest_contact(q0, q1, swept(t, t0), side, c) && c.tau < best.contact.tau)
-      best = {t, c};
+    if (earliest_contact(q0, q1, swept(t, t0), side, c) && c.tau < best.contact.tau) best = {t, c};
   }
   return best;
 }
@@ -69,30 +65,26 @@ MembraneSweep::Hit MembraneSweep::first_hit(const Vec3& q0, const Vec3& q1, doub
 MembraneSweep::Path MembraneSweep::resolve(const Vec3& p0, const Vec3& p1, int side) const {
   Path path;
   Vec3 q0 = p0, q1 = p1;
-  double t0 = 0.0; // the piece q0 -> q1 spans [t0, 1] of the step
+  double t0 = 0.0;  // the piece q0 -> q1 spans [t0, 1] of the step
   std::vector<int> candidates;
   while (t0 < 1.0) {
     const Hit hit = first_hit(q0, q1, t0, side, candidates);
-    if (hit.triangle < 0)
-      break;
+    if (hit.triangle < 0) break;
     const auto& tri = triangles_[hit.triangle];
     const Vec3& w = hit.contact.weights;
-    if (path.contacts == max_contacts) { // ride with the triangle to the end of the step
+    if (path.contacts == max_contacts) {  // ride with the triangle to the end of the step
       q1 = contact_offset * unit_normal(hit.triangle, 1.0, side);
-      for (int c = 0; c < 3; ++c)
-        q1 += w[c] * end_.col(tri[c]);
+      for (int c = 0; c < 3; ++c) q1 += w[c] * end_.col(tri[c]);
       path.pinned = true;
       break;
     }
     ++path.contacts;
     const double tc = t0 + hit.contact.tau * (1.0 - t0);
-    Vec3 u = Vec3::Zero(); // the membrane's velocity at the contact, of the linear motion
-    for (int c = 0; c < 3; ++c)
-      u += w[c] * (end_.col(tri[c]) - start_.col(tri[c])) / dt_;
-    const Vec3 s = (q1 - q0) / ((1.0 - t0) * dt_); // the particle's velocity along this piece
-    const Vec3 at =
-        q0 + hit.contact.tau * (q1 - q0) + contact_offset * unit_normal(hit.triangle, tc, side);
-    path.reverse = !path.reverse; // v -> 2u - v, composed with the earlier bounces
+    Vec3 u = Vec3::Zero();  // the membrane's velocity at the contact, of the linear motion
+    for (int c = 0; c < 3; ++c) u += w[c] * (end_.col(tri[c]) - start_.col(tri[c])) / dt_;
+    const Vec3 s = (q1 - q0) / ((1.0 - t0) * dt_);  // the particle's velocity along this piece
+    const Vec3 at = q0 + hit.contact.tau * (q1 - q0) + contact_offset * unit_normal(hit.triangle, tc, side);
+    path.reverse = !path.reverse;  // v -> 2u - v, composed with the earlier bounces
     path.shift = 2.0 * u - path.shift;
     q0 = at, q1 = at + (1.0 - tc) * dt_ * (2.0 * u - s), t0 = tc;
   }
@@ -100,4 +92,4 @@ MembraneSweep::Path MembraneSweep::resolve(const Vec3& p0, const Vec3& p1, int s
   return path;
 }
 
-} // namespace biofsi::ctc
+}  // namespace biofsi::ctc

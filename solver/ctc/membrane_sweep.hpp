@@ -48,12 +48,12 @@ public:
   // A fluid particle's path over the step, from p0 to p1 (the images near the membrane),
   // kept on its side: +1 outside (plasma), -1 inside (cytoplasm).
   struct Path {
-    int contacts = 0;         // 0: the path is clear, nothing changes
-    Eigen::Vector3d position; // end of the step
+    int contacts = 0;          // 0: the path is clear, nothing changes
+    Eigen::Vector3d position;  // end of the step
     // The new velocity is (reverse ? -v : v) + shift: one bounce-back is v -> 2u - v.
     Eigen::Vector3d shift = Eigen::Vector3d::Zero();
     bool reverse = false;
-    bool pinned = false; // max_contacts reached: carried with the last triangle
+    bool pinned = false;  // max_contacts reached: carried with the last triangle
   };
   Path resolve(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, int side) const;
 
@@ -79,4 +79,4 @@ private:
   double radius_ = 0;
 };
 
-} // namespace biofsi::ctc
+}  // namespace biofsi::ctc

@@ -15,7 +15,6 @@ void require(bool ok, std::string_view name, double value, std::string_view rang
 }
 }  // namespace
 
-
 CtcParameters small_straight_case() {
   CtcParameters p;
   p.vessel = VesselKind::straight;
@@ -46,15 +45,15 @@ void CtcParameters::validate() const {
   require(cell.diameter > 0 && cell.diameter < layout.diameter - 2.0, "cell.diameter", cell.diameter,
           "(0, vessel diameter - 2)");
   const double margin = 0.5 * cell.diameter + 0.5;
-  require(cell.release_height >= margin && cell.release_height <= layout.diameter - margin,
-          "cell.release_height", cell.release_height, "the cell inside the vessel with 0.5 to spare");
+  require(cell.release_height >= margin && cell.release_height <= layout.diameter - margin, "cell.release_height",
+          cell.release_height, "the cell inside the vessel with 0.5 to spare");
   require(cell.mesh_level >= 1 && cell.mesh_level <= 6, "cell.mesh_level", cell.mesh_level, "[1, 6]");
   if (adhesion)
     require(receptors_per_vertex(cell, bonds.receptor_density) <= 1.0, "cell.mesh_level", cell.mesh_level,
             "levels whose vertices carry at most one receptor (n_r * vertex area <= 1)");
   require(cell.substeps >= 1 && cell.substeps <= 1000, "cell.substeps", cell.substeps, "[1, 1000]");
-  require(cell.max_substeps >= cell.substeps && cell.max_substeps <= 100000, "cell.max_substeps",
-          cell.max_substeps, "[cell.substeps, 100000]");
+  require(cell.max_substeps >= cell.substeps && cell.max_substeps <= 100000, "cell.max_substeps", cell.max_substeps,
+          "[cell.substeps, 100000]");
   require(run.max_time > 0, "run.max_time", run.max_time, "(0, inf)");
   require(run.transit_fraction > 0, "run.transit_fraction", run.transit_fraction, "(0, inf)");
   require(run.sample_interval >= fluid.dt, "run.sample_interval", run.sample_interval, "[fluid.dt, inf)");

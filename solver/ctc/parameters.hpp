@@ -44,9 +44,9 @@
 #include <string>
 
 #include "adhesion/parameters.hpp"
+#include "core/enum_names.hpp"
 #include "geometry/vessel.hpp"
 #include "membrane/parameters.hpp"
-#include "core/enum_names.hpp"
 
 namespace biofsi::ctc {
 
@@ -63,10 +63,10 @@ struct FluidParameters {
 };
 
 struct CellParameters {
-  double diameter = 9.0;         // d_c (Table 6.1)
-  double release_height = 7.0;   // H0 (Table 6.1), above the lower wall at O
+  double diameter = 9.0;        // d_c (Table 6.1)
+  double release_height = 7.0;  // H0 (Table 6.1), above the lower wall at O
   double release_y = 0.0;
-  int mesh_level = 4;            // icosphere subdivision
+  int mesh_level = 4;  // icosphere subdivision
   // Membrane and bond forces sub-cycled per DPD step (r-RESPA), adaptively: at least
   // `substeps`, and as many as omega_max dt / substep_phase where omega_max bounds the
   // stiffest vertex's frequency (springs and bonds, dpd::Simulation::AdaptiveSubsteps), at
@@ -79,11 +79,11 @@ struct CellParameters {
   // Adaptive sub-steps pay for that only during such contacts.
   int substeps = 20;
   int max_substeps = 2560;
-  double substep_phase = 0.1;  // omega_max h per sub-step (velocity Verlet: stable below 2)
-  double membrane_repulsion = 25.0;    // a between membrane vertices and fluid
-  double membrane_wall_repulsion = 200.0; // a_w between membrane vertices and wall particles (above)
-  double membrane_friction = 4.5;      // gamma between membrane vertices and fluid
-  double membrane_wall_friction = 0.0; // gamma between membrane vertices and wall particles
+  double substep_phase = 0.1;              // omega_max h per sub-step (velocity Verlet: stable below 2)
+  double membrane_repulsion = 25.0;        // a between membrane vertices and fluid
+  double membrane_wall_repulsion = 200.0;  // a_w between membrane vertices and wall particles (above)
+  double membrane_friction = 4.5;          // gamma between membrane vertices and fluid
+  double membrane_wall_friction = 0.0;     // gamma between membrane vertices and wall particles
   // Table 6.1's membrane with mu0 = 14720 (see above).
   membrane::MembraneParameters membrane = [] {
     membrane::MembraneParameters m;
@@ -93,12 +93,12 @@ struct CellParameters {
 };
 
 struct RunControl {
-  double max_time = 20.0;         // stop here if the cell has not finished its transit
-  double transit_fraction = 1.0;  // transit length as a fraction of one period
-  double sample_interval = 0.01;  // series.csv row every this much time
-  double snapshot_interval = 0.5; // membrane VTK every this much time (0: none)
-  std::uint64_t seed = 1;         // DPD random numbers, receptor and ligand placement, bonds
-  long equilibration_steps = 500; // of the periodic snapshot that fills the vessel
+  double max_time = 20.0;          // stop here if the cell has not finished its transit
+  double transit_fraction = 1.0;   // transit length as a fraction of one period
+  double sample_interval = 0.01;   // series.csv row every this much time
+  double snapshot_interval = 0.5;  // membrane VTK every this much time (0: none)
+  std::uint64_t seed = 1;          // DPD random numbers, receptor and ligand placement, bonds
+  long equilibration_steps = 500;  // of the periodic snapshot that fills the vessel
 };
 
 struct CtcParameters {

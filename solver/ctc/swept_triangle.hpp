@@ -19,13 +19,13 @@
 namespace biofsi::ctc {
 
 struct SweptTriangle {
-  Eigen::Vector3d a0, b0, c0; // vertices at tau = 0
-  Eigen::Vector3d a1, b1, c1; // at tau = 1
+  Eigen::Vector3d a0, b0, c0;  // vertices at tau = 0
+  Eigen::Vector3d a1, b1, c1;  // at tau = 1
 };
 
 struct SweptContact {
-  double tau = 0;                                    // normalised time of the contact
-  Eigen::Vector3d weights = Eigen::Vector3d::Zero(); // barycentric, of a, b, c
+  double tau = 0;                                     // normalised time of the contact
+  Eigen::Vector3d weights = Eigen::Vector3d::Zero();  // barycentric, of a, b, c
 };
 
 // Plane and on-triangle tolerances (lengths, r_c units): a point within plane_tolerance of
@@ -36,7 +36,7 @@ constexpr double on_triangle = 1e-9;
 
 // The earliest contact of the point (p0 -> p1) with the triangle over tau in [0, 1]; false
 // when the point does not reach the triangle from the `side` half-space.
-bool earliest_contact(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const SweptTriangle& t,
-                      int side, SweptContact& out);
+bool earliest_contact(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const SweptTriangle& t, int side,
+                      SweptContact& out);
 
-} // namespace biofsi::ctc
+}  // namespace biofsi::ctc

@@ -7,8 +7,8 @@
 #include <Eigen/Geometry>
 
 #include "adhesion/sites.hpp"
-#include "dpd/initial_state.hpp"
 #include "ctc/dpd_coupling.hpp"
+#include "dpd/initial_state.hpp"
 #include "membrane/geometry.hpp"
 #include "membrane/icosphere.hpp"
 
@@ -49,8 +49,7 @@ geometry::VesselLayout shifted_layout(const CtcParameters& p, Vec3& origin) {
 }
 
 // Ligands at density n_l over one period of the wall, in box coordinates wrapped along y.
-Eigen::Matrix3Xd wall_ligands(const geometry::Vessel& vessel, const dpd::Box& box, double density,
-                              std::uint64_t seed) {
+Eigen::Matrix3Xd wall_ligands(const geometry::Vessel& vessel, const dpd::Box& box, double density, std::uint64_t seed) {
   adhesion::SurfacePatch patch{[&vessel](double s, double phi) { return vessel.wall_point(s, phi); }, 0.0,
                                vessel.centreline_length(), 0.0, 2.0 * M_PI};
   Eigen::Matrix3Xd ligands = adhesion::ligands_on_patch(patch, density, seed);
@@ -61,13 +60,12 @@ Eigen::Matrix3Xd wall_ligands(const geometry::Vessel& vessel, const dpd::Box& bo
 }  // namespace
 
 CtcSystem::CtcSystem(const CtcParameters& parameters)
-    : p_(parameters),
-      surface_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter), 1.0),
+    : p_(parameters), surface_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter), 1.0),
       sweep_(membrane::icosphere(parameters.cell.mesh_level, 0.5 * parameters.cell.diameter)) {
   p_.validate();
   const geometry::VesselLayout layout = shifted_layout(p_, origin_);
   wall_ = std::make_shared<VesselWall>(p_.vessel == VesselKind::curved ? geometry::curved_vessel(layout)
-                                                                            : geometry::straight_vessel(layout));
+                                                                       : geometry::straight_vessel(layout));
   const Eigen::AlignedBox3d bounds = vessel().bounding_box();
   const double pad = wall_layer + box_margin;
   const Vec3 extent(bounds.max().x() + pad, period(), bounds.max().z() + pad);
@@ -114,9 +112,8 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   sim_->set_specular_types({vertex});
   const double per_particle = p_.fluid.force_density / p_.fluid.number_density;
   std::shared_ptr<const VesselWall> wall = wall_;
-  sim_->set_body_force_field([wall, per_particle](const Vec3& x) {
-    return Vec3(per_particle * wall->vessel().flow_direction(x));
-  });
+  sim_->set_body_force_field(
+      [wall, per_particle](const Vec3& x) { return Vec3(per_particle * wall->vessel().flow_direction(x)); });
   sim_->set_fast_forces(
       vertex_ids_, {p_.cell.substeps, p_.cell.max_substeps, p_.cell.substep_phase},
       [this](const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& f) { cell_forces(x, f); },
@@ -128,12 +125,12 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
 Eigen::Matrix3Xd CtcSystem::vertex_columns(const dpd::Particles& p, const std::vector<std::uint32_t>& index,
                                            Vec3 (dpd::Particles::*field)(std::size_t) const) const {
   Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(vertex_ids_.size()));
-  for (std::size_t k = 0; k < vertex_ids_.size(); ++k) x.col(static_cast<Eigen::Index>(k)) = (p.*field)(index[vertex_ids_[k]]);
+  for (std::size_t k = 0; k < vertex_ids_.size(); ++k)
+    x.col(static_cast<Eigen::Index>(k)) = (p.*field)(index[vertex_ids_[k]]);
   return x;
 }
 
-Eigen::Matrix3Xd CtcSystem::unwrapped_vertices(const dpd::Particles& p,
-                                               const std::vector<std::uint32_t>& index) const {
+Eigen::Matrix3Xd CtcSystem::unwrapped_vertices(const dpd::Particles& p, const std::vector<std::uint32_t>& index) const {
   return unwrapped(vertex_columns(p, index, &dpd::Particles::position));
 }
 
@@ -181,7 +178,8 @@ void CtcSystem::bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Si
     start.col(static_cast<Eigen::Index>(k)) = sim_->step_start_position(index[vertex_ids_[k]]);
   start = unwrapped(start);
   Eigen::Matrix3Xd end = vertex_columns(p, index, &dpd::Particles::position);
-  for (Eigen::Index k = 0; k < end.cols(); ++k) end.col(k) = start.col(k) + box.minimum_image(end.col(k) - start.col(k));
+  for (Eigen::Index k = 0; k < end.cols(); ++k)
+    end.col(k) = start.col(k) + box.minimum_image(end.col(k) - start.col(k));
   sweep_.update(start, end, sim_->parameters().dt);
   const Vec3 c = start.rowwise().mean();
   const long n = static_cast<long>(p.size());

@@ -14,8 +14,8 @@
 #include "ctc/membrane_surface.hpp"
 #include "ctc/membrane_sweep.hpp"
 #include "ctc/parameters.hpp"
-#include "dpd/simulation.hpp"
 #include "ctc/vessel_wall.hpp"
+#include "dpd/simulation.hpp"
 #include "membrane/membrane.hpp"
 
 namespace biofsi::ctc {
@@ -23,10 +23,10 @@ namespace biofsi::ctc {
 enum ParticleType : int { plasma = 0, wall = 1, cytoplasm = 2, vertex = 3, type_count = 4 };
 
 struct CellState {
-  Vec3 centre;         // centroid of the membrane vertices, thesis frame, unwrapped along y
-  Vec3 velocity;       // mean vertex velocity
-  double area = 0;     // membrane area
-  double volume = 0;   // enclosed volume
+  Vec3 centre;           // centroid of the membrane vertices, thesis frame, unwrapped along y
+  Vec3 velocity;         // mean vertex velocity
+  double area = 0;       // membrane area
+  double volume = 0;     // enclosed volume
   double travelled = 0;  // centre displacement along y since the release
 };
 
@@ -50,18 +50,18 @@ public:
   // ray parity of MembraneSurface::inside (0 by construction of MembraneSweep).
   int leaks() const { return static_cast<int>(leaked_particles().size()); }
   struct Leak {
-    Vec3 position;            // thesis frame, the image nearest the cell
-    int type;                 // plasma or cytoplasm
-    double membrane_distance; // signed distance from the membrane (NaN: none within reach)
-    double wall_distance;     // signed distance from the vessel wall (phi)
+    Vec3 position;             // thesis frame, the image nearest the cell
+    int type;                  // plasma or cytoplasm
+    double membrane_distance;  // signed distance from the membrane (NaN: none within reach)
+    double wall_distance;      // signed distance from the vessel wall (phi)
   };
   std::vector<Leak> leaked_particles() const;
   // The cell-wall contact (thesis Fig. 6.2 highlights it): how much of the membrane lies
   // within `reach` of the wall, and how many receptors could bind (within d_on, unbonded).
   struct WallContact {
-    double area = 0;             // vertex areas (barycentric) of the vertices within reach
-    int free_receptors = 0;      // unbonded receptors within d_on of the wall
-    double min_distance = 0;     // smallest vertex distance from the wall
+    double area = 0;          // vertex areas (barycentric) of the vertices within reach
+    int free_receptors = 0;   // unbonded receptors within d_on of the wall
+    double min_distance = 0;  // smallest vertex distance from the wall
   };
   WallContact wall_contact(double reach) const;
   // Each vertex's distance from the wall (-phi: positive in the fluid).

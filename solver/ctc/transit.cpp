@@ -19,7 +19,8 @@ TransitSummary run_transit(const CtcParameters& parameters, const std::filesyste
   TransitWriters writers(directory, system);
   TransitSampler sampler(system);
   const TransitSchedule schedule = TransitSchedule::of(system);
-  io::ProgressLine progress(directory.parent_path().filename().string(), static_cast<std::uint64_t>(schedule.max_steps));
+  io::ProgressLine progress(directory.parent_path().filename().string(),
+                            static_cast<std::uint64_t>(schedule.max_steps));
   StopOnSignalPolicy policy;  // SIGINT/SIGTERM: end after the current step, write the summary
   const TransitOutcome o = run_steps(system, schedule, sampler, writers, policy, progress);
   progress.finish();

@@ -24,22 +24,22 @@
 namespace biofsi::ctc {
 
 struct TransitSummary {
-  bool finished = false;        // the transit length was reached before run.max_time
-  double transit_time = 0;      // time of the transit (or run.max_time)
-  double mean_speed = 0;        // transit length / transit time
-  double mean_bonds = 0;        // time average of the bond number
+  bool finished = false;    // the transit length was reached before run.max_time
+  double transit_time = 0;  // time of the transit (or run.max_time)
+  double mean_speed = 0;    // transit length / transit time
+  double mean_bonds = 0;    // time average of the bond number
   int max_bonds = 0;
-  long bonds_formed = 0;        // formation events
-  int formation_sites = 0;      // separate stretches of the centreline where bonds formed
+  long bonds_formed = 0;           // formation events
+  int formation_sites = 0;         // separate stretches of the centreline where bonds formed
   double hotspot_arclength = NAN;  // centreline arclength of the 2-um bin with most formations
   double max_area_expansion = 0;   // max (A - A0)/A0
   double min_volume_ratio = 1;     // min V/V0
   int max_leaks = 0;
-  double max_height = 0;           // max centre height z above O
-  double max_axis_offset = 0;      // max distance of the centre from the centreline
-  double max_contact_area = 0;     // max membrane area within d_on of the wall
-  double seconds = 0;              // wall time
-  double mean_substeps = 0;        // membrane sub-steps per DPD step (adaptive: CellParameters)
+  double max_height = 0;        // max centre height z above O
+  double max_axis_offset = 0;   // max distance of the centre from the centreline
+  double max_contact_area = 0;  // max membrane area within d_on of the wall
+  double seconds = 0;           // wall time
+  double mean_substeps = 0;     // membrane sub-steps per DPD step (adaptive: CellParameters)
   int max_substeps = 0;
   long steps = 0;
   std::size_t particles = 0;

@@ -24,7 +24,8 @@ void formation_sites(std::vector<double> s, double L, TransitSummary& out) {
     sites.erase(sites.begin());
   }
   out.formation_sites = static_cast<int>(sites.size());
-  const auto& hot = *std::max_element(sites.begin(), sites.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  const auto& hot =
+      *std::max_element(sites.begin(), sites.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
   double mean = 0;
   for (double v : hot) mean += v;
   mean /= static_cast<double>(hot.size());

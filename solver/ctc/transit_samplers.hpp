@@ -13,12 +13,12 @@ namespace biofsi::ctc {
 // One sample of the cell.
 struct CellSample {
   CellState cell;
-  double axis_offset = 0;                  // distance of the centre from the centreline
+  double axis_offset = 0;  // distance of the centre from the centreline
   int bonds = 0;
-  std::vector<CtcSystem::Leak> leaked;     // particles on the wrong side of the membrane
-  CtcSystem::WallContact contact;          // membrane within d_on of the wall (where bonds can form)
-  int interval_substeps = 0;               // the most membrane sub-steps a step took since the last sample
-  double area_ratio = 0, volume_ratio = 0; // A / A0, V / V0
+  std::vector<CtcSystem::Leak> leaked;      // particles on the wrong side of the membrane
+  CtcSystem::WallContact contact;           // membrane within d_on of the wall (where bonds can form)
+  int interval_substeps = 0;                // the most membrane sub-steps a step took since the last sample
+  double area_ratio = 0, volume_ratio = 0;  // A / A0, V / V0
 };
 
 // The cell's state now (CtcSystem::cell_state). Its centre's x and z differ at round-off with

@@ -34,11 +34,26 @@ void SnapshotWriter::write(const CtcSystem& system) {
 }
 
 TransitWriters::TransitWriters(const std::filesystem::path& directory, const CtcSystem& system)
-    : system_(system),
-      series_(directory / "series.csv",
-              {"time", "x", "y", "z", "vx", "vy", "vz", "speed", "travelled", "axis_offset", "bonds", "area",
-               "volume", "area_ratio", "volume_ratio", "leaks", "substeps", "contact_area", "receptors_in_reach",
-               "min_wall_distance"}),
+    : system_(system), series_(directory / "series.csv", {"time",
+                                                          "x",
+                                                          "y",
+                                                          "z",
+                                                          "vx",
+                                                          "vy",
+                                                          "vz",
+                                                          "speed",
+                                                          "travelled",
+                                                          "axis_offset",
+                                                          "bonds",
+                                                          "area",
+                                                          "volume",
+                                                          "area_ratio",
+                                                          "volume_ratio",
+                                                          "leaks",
+                                                          "substeps",
+                                                          "contact_area",
+                                                          "receptors_in_reach",
+                                                          "min_wall_distance"}),
       events_(directory / "bond_events.csv",
               {"time", "formed", "receptor", "ligand", "ligand_x", "ligand_y", "ligand_z", "ligand_arclength"}),
       leaks_(directory / "leaks.csv", {"time", "x", "y", "z", "type", "membrane_distance", "wall_distance"}),
@@ -48,14 +63,30 @@ void TransitWriters::write_sample(const CellSample& s) {
   const double t = system_.time();
   for (std::size_t k = 0; k < std::min<std::size_t>(s.leaked.size(), 50); ++k) {
     const auto& l = s.leaked[k];
-    leaks_.row({t, l.position.x(), l.position.y(), l.position.z(), double(l.type), l.membrane_distance,
-                l.wall_distance});
+    leaks_.row(
+        {t, l.position.x(), l.position.y(), l.position.z(), double(l.type), l.membrane_distance, l.wall_distance});
   }
   const CellState& c = s.cell;
-  series_.row({t, c.centre.x(), c.centre.y(), c.centre.z(), c.velocity.x(), c.velocity.y(), c.velocity.z(),
-               c.velocity.norm(), c.travelled, s.axis_offset, double(s.bonds), c.area, c.volume, s.area_ratio,
-               s.volume_ratio, double(s.leaked.size()), double(s.interval_substeps), s.contact.area,
-               double(s.contact.free_receptors), s.contact.min_distance});
+  series_.row({t,
+               c.centre.x(),
+               c.centre.y(),
+               c.centre.z(),
+               c.velocity.x(),
+               c.velocity.y(),
+               c.velocity.z(),
+               c.velocity.norm(),
+               c.travelled,
+               s.axis_offset,
+               double(s.bonds),
+               c.area,
+               c.volume,
+               s.area_ratio,
+               s.volume_ratio,
+               double(s.leaked.size()),
+               double(s.interval_substeps),
+               s.contact.area,
+               double(s.contact.free_receptors),
+               s.contact.min_distance});
 }
 
 void TransitWriters::write_bond_events() {

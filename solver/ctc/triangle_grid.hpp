@@ -20,8 +20,7 @@ public:
   // Box k (lower and upper corner) of triangle k; replaces the previous contents.
   void build(const std::vector<Eigen::Vector3d>& lower, const std::vector<Eigen::Vector3d>& upper);
   // The triangles whose boxes share a cell with [lo, hi], sorted and without repeats, into out.
-  void overlapping(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                   std::vector<int>& out) const;
+  void overlapping(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::vector<int>& out) const;
   double cell_side() const { return side_; }
 
 private:
@@ -30,7 +29,7 @@ private:
   static std::uint64_t key(long i, long j, long k);
 
   double side_;
-  std::vector<std::pair<std::uint64_t, int>> buckets_; // (cell key, triangle), sorted
+  std::vector<std::pair<std::uint64_t, int>> buckets_;  // (cell key, triangle), sorted
 };
 
-} // namespace biofsi::ctc
+}  // namespace biofsi::ctc

@@ -25,8 +25,8 @@ double kinetic_temperature(const Particles& p, double mass) {
   return mass * sum / (3.0 * static_cast<double>(n - 1));
 }
 
-ProfileSampler::ProfileSampler(std::function<double(const Vec3&)> coordinate, double lower,
-                               double upper, std::vector<double> bin_volumes)
+ProfileSampler::ProfileSampler(std::function<double(const Vec3&)> coordinate, double lower, double upper,
+                               std::vector<double> bin_volumes)
     : coordinate_(std::move(coordinate)), lower_(lower), volume_(std::move(bin_volumes)) {
   if (volume_.empty() || !(upper > lower))
     throw std::invalid_argument("dpd: a profile needs >= 1 bin and upper > lower");
@@ -47,8 +47,8 @@ ProfileSampler ProfileSampler::radial(const StraightTube& tube, double length, i
   std::vector<double> volume(bins);
   const double w = tube.radius() / bins;
   for (int k = 0; k < bins; ++k) volume[k] = M_PI * w * w * (2 * k + 1) * length;
-  return ProfileSampler([tube](const Vec3& r) { return tube.radial_distance(r); }, 0.0,
-                        tube.radius(), std::move(volume));
+  return ProfileSampler([tube](const Vec3& r) { return tube.radial_distance(r); }, 0.0, tube.radius(),
+                        std::move(volume));
 }
 
 void ProfileSampler::clear() {
@@ -93,13 +93,11 @@ double ProfileSampler::temperature(double mass) const {
   return dof > 0 ? mass * fluctuation / dof : NAN;
 }
 
-double ProfileSampler::near_wall_density_deviation(double wall_coordinate, double depth,
-                                                   double bulk_density) const {
+double ProfileSampler::near_wall_density_deviation(double wall_coordinate, double depth, double bulk_density) const {
   const std::vector<double> n = density();
   double worst = 0.0;
   for (int k = 0; k < bins(); ++k)
-    if (std::abs(centre(k) - wall_coordinate) <= depth)
-      worst = std::max(worst, std::abs(n[k] / bulk_density - 1.0));
+    if (std::abs(centre(k) - wall_coordinate) <= depth) worst = std::max(worst, std::abs(n[k] / bulk_density - 1.0));
   return worst;
 }
 

@@ -37,7 +37,7 @@ public:
   double centre(int k) const { return lower_ + (k + 0.5) * width_; }
   double width() const { return width_; }
   long samples() const { return samples_; }
-  std::vector<double> density() const;               // mean number density per bin
+  std::vector<double> density() const;                // mean number density per bin
   std::vector<double> velocity(int component) const;  // mean velocity per bin (NaN if empty)
   // Temperature of the motion relative to the streaming profile: the streaming velocity of
   // a particle is the mean velocity of its bin over all samples, so
@@ -47,8 +47,7 @@ public:
   double temperature(double mass) const;
   // max |n_k / bulk_density - 1| over the bins whose centre lies within `depth` of
   // wall_coordinate (e.g. the tube radius, or a planar wall's position).
-  double near_wall_density_deviation(double wall_coordinate, double depth,
-                                     double bulk_density) const;
+  double near_wall_density_deviation(double wall_coordinate, double depth, double bulk_density) const;
 
 private:
   std::function<double(const Vec3&)> coordinate_;

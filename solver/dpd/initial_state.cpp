@@ -8,11 +8,9 @@
 
 namespace biofsi::dpd {
 
-Particles random_fluid(const Box& box, double density, double kBT, double mass,
-                       std::uint64_t seed, int type) {
+Particles random_fluid(const Box& box, double density, double kBT, double mass, std::uint64_t seed, int type) {
   if (!(density > 0.0))
-    throw std::invalid_argument("dpd: density = " + std::to_string(density) +
-                                " is outside the allowed range (0, inf)");
+    throw std::invalid_argument("dpd: density = " + std::to_string(density) + " is outside the allowed range (0, inf)");
   const auto n = static_cast<std::size_t>(std::llround(density * box.volume()));
   std::mt19937_64 engine(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -21,8 +19,7 @@ Particles random_fluid(const Box& box, double density, double kBT, double mass,
   p.reserve(n);
   Vec3 momentum = Vec3::Zero();
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 r(unit(engine) * box.length.x(), unit(engine) * box.length.y(),
-                 unit(engine) * box.length.z());
+    const Vec3 r(unit(engine) * box.length.x(), unit(engine) * box.length.y(), unit(engine) * box.length.z());
     const Vec3 v(gauss(engine), gauss(engine), gauss(engine));
     momentum += v;
     p.add(r, v, type);
@@ -32,8 +29,7 @@ Particles random_fluid(const Box& box, double density, double kBT, double mass,
   return p;
 }
 
-Particles equilibrated_fluid(const Vec3& box_length, double density, const Parameters& params,
-                             long steps) {
+Particles equilibrated_fluid(const Vec3& box_length, double density, const Parameters& params, long steps) {
   const Box box(box_length);
   Simulation sim(box, params, random_fluid(box, density, params.kBT, params.mass, params.seed));
   sim.run(steps);

@@ -10,8 +10,7 @@
 namespace biofsi::dpd {
 
 CellList::CellList(const Box& box, double radius, int reach) : reach_(reach) {
-  if (!(radius > 0.0))
-    throw std::invalid_argument("dpd: cell-list radius must be > 0, got " + std::to_string(radius));
+  if (!(radius > 0.0)) throw std::invalid_argument("dpd: cell-list radius must be > 0, got " + std::to_string(radius));
   if (reach < 1 || reach > 3)  // rows() holds at most 2 * 3 + 1 entries
     throw std::invalid_argument("dpd: cell-list reach = " + std::to_string(reach) +
                                 " is outside the allowed range [1, 3]");
@@ -32,9 +31,7 @@ CellList::CellList(const Box& box, double radius, int reach) : reach_(reach) {
 int CellList::cell_of(double x, double y, double z) const {
   // Clamping keeps particles that sit on or just beyond a non-periodic boundary in the
   // outermost cell; on periodic axes positions are already wrapped into [0, L).
-  auto index = [&](double r, int a) {
-    return std::clamp(static_cast<int>(r * inverse_width_[a]), 0, n_[a] - 1);
-  };
+  auto index = [&](double r, int a) { return std::clamp(static_cast<int>(r * inverse_width_[a]), 0, n_[a] - 1); };
   return (index(z, 2) * n_[1] + index(y, 1)) * n_[0] + index(x, 0);
 }
 
@@ -65,16 +62,15 @@ void CellList::build(const Particles& p) {
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) sorted_[fill_[cell_[i]]++] = static_cast<std::uint32_t>(i);
   xs_.resize(n), ys_.resize(n), zs_.resize(n);
-  for (std::size_t k = 0; k < n; ++k)
-    xs_[k] = p.x[sorted_[k]], ys_[k] = p.y[sorted_[k]], zs_[k] = p.z[sorted_[k]];
+  for (std::size_t k = 0; k < n; ++k) xs_[k] = p.x[sorted_[k]], ys_[k] = p.y[sorted_[k]], zs_[k] = p.z[sorted_[k]];
 }
 
 namespace {
 
 // Squared minimum-image distances from (x, y, z) to the cell-ordered particles
 // xs[0..n): a loop without branches, so it vectorises.
-void squared_distances(const double* xs, const double* ys, const double* zs, std::size_t n,
-                       const Vec3& r, const Box& box, double* d2) {
+void squared_distances(const double* xs, const double* ys, const double* zs, std::size_t n, const Vec3& r,
+                       const Box& box, double* d2) {
   const double Lx = box.length.x(), Ly = box.length.y(), Lz = box.length.z();
   const double ix = box.inverse_period(0), iy = box.inverse_period(1), iz = box.inverse_period(2);
   for (std::size_t k = 0; k < n; ++k) {
@@ -105,8 +101,8 @@ void NeighbourList::build(const Box& box, const CellList& cells, const Particles
         cells.for_each_range(r.x(), r.y(), r.z(), [&](std::uint32_t begin, std::uint32_t end) {
           for (std::uint32_t k0 = begin; k0 < end; k0 += kChunk) {
             const std::uint32_t len = std::min(kChunk, end - k0);
-            squared_distances(cells.sorted_x().data() + k0, cells.sorted_y().data() + k0,
-                              cells.sorted_z().data() + k0, len, r, box, d2);
+            squared_distances(cells.sorted_x().data() + k0, cells.sorted_y().data() + k0, cells.sorted_z().data() + k0,
+                              len, r, box, d2);
             // Branch-free append: write every candidate, advance past near ones only.
             // Past the capacity only count, so the caller can widen the list.
             for (std::uint32_t k = 0; k < len; ++k) {
@@ -127,8 +123,6 @@ void NeighbourList::build(const Box& box, const CellList& cells, const Particles
   }
 }
 
-std::size_t NeighbourList::total_pairs() const {
-  return std::accumulate(count_.begin(), count_.end(), std::size_t{0});
-}
+std::size_t NeighbourList::total_pairs() const { return std::accumulate(count_.begin(), count_.end(), std::size_t{0}); }
 
 }  // namespace biofsi::dpd

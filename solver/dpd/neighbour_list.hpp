@@ -59,8 +59,7 @@ template <class F>
 void CellList::for_each_range(double x, double y, double z, F f) const {
   const std::array<double, 3> r{x, y, z};
   std::array<int, 3> c{};
-  for (int a = 0; a < 3; ++a)
-    c[a] = std::clamp(static_cast<int>(r[a] * inverse_width_[a]), 0, n_[a] - 1);
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>(r[a] * inverse_width_[a]), 0, n_[a] - 1);
   std::array<int, 8> ys{}, zs{};
   int ny = 0, nz = 0;
   rows(1, c[1], ys, ny);
@@ -98,9 +97,7 @@ public:
 
   double radius() const { return radius_; }
   std::uint32_t count(std::size_t i) const { return count_[i]; }  // true neighbours
-  std::uint32_t padded_count(std::size_t i) const {
-    return (count_[i] + kPadding - 1) / kPadding * kPadding;
-  }
+  std::uint32_t padded_count(std::size_t i) const { return (count_[i] + kPadding - 1) / kPadding * kPadding; }
   const std::uint32_t* neighbours(std::size_t i) const { return list_.data() + i * stride_; }
   std::size_t total_pairs() const;  // sum of counts (each pair counted from both sides)
 

@@ -44,15 +44,14 @@ struct PairCoefficients {
 // Magnitude F with F_ij = F r_hat_ij; q = 1 - r/r_c in [0, 1] (0 beyond the cut-off),
 // rv = r_hat_ij . v_ij, xi the pair random number; T is double or an Eigen array.
 template <class T, class Weight>
-T pair_force_magnitude(const T& q, const T& rv, const T& xi, const T& a, const T& gamma,
-                       const T& sigma_over_sqrt_dt, Weight weight) {
+T pair_force_magnitude(const T& q, const T& rv, const T& xi, const T& a, const T& gamma, const T& sigma_over_sqrt_dt,
+                       Weight weight) {
   const T wr = weight(q);
   return T(a * q - gamma * (wr * wr) * rv + sigma_over_sqrt_dt * wr * xi);
 }
 
 template <class Weight>
-double pair_force_magnitude(double q, double rv, double xi, const PairCoefficients& c,
-                            Weight weight) {
+double pair_force_magnitude(double q, double rv, double xi, const PairCoefficients& c, Weight weight) {
   return pair_force_magnitude<double>(q, rv, xi, c.a, c.gamma, c.sigma_over_sqrt_dt, weight);
 }
 

@@ -36,8 +36,7 @@ struct NearPairs {
 // Distance pass over list entries [0, len) of nb, len a multiple of kPadding: separations
 // of the whole chunk in one loop (the compiler vectorises it with gathers; filling vector
 // lanes one by one instead stalls on store forwarding), then the branch-free append.
-void keep_near(std::size_t i, const std::uint32_t* nb, std::uint32_t len, const PairLoopInput& in,
-               NearPairs& near) {
+void keep_near(std::size_t i, const std::uint32_t* nb, std::uint32_t len, const PairLoopInput& in, NearPairs& near) {
   const double xi = in.x[i], yi = in.y[i], zi = in.z[i], rc2 = in.rc * in.rc;
   const double Lx = in.Lx, Ly = in.Ly, Lz = in.Lz, ix = in.ix, iy = in.iy, iz = in.iz;
   const double *x = in.x, *y = in.y, *z = in.z;
@@ -61,8 +60,8 @@ void keep_near(std::size_t i, const std::uint32_t* nb, std::uint32_t len, const 
 
 // Force pass: sum of F_ij r_hat_ij over the kept pairs, added to (fx, fy, fz).
 template <class Weight>
-void add_near_forces(std::size_t i, const NearPairs& near, const PairLoopInput& in, Weight weight,
-                     ForceLanes& fx, ForceLanes& fy, ForceLanes& fz) {
+void add_near_forces(std::size_t i, const NearPairs& near, const PairLoopInput& in, Weight weight, ForceLanes& fx,
+                     ForceLanes& fy, ForceLanes& fz) {
   const PairCoefficients* row = in.coefficients + in.type[i] * in.types;
   const double vxi = in.vx[i], vyi = in.vy[i], vzi = in.vz[i];
   const std::uint32_t idi = in.id[i];
@@ -102,8 +101,7 @@ Vec3 force_on(std::size_t i, const PairLoopInput& in, const NeighbourList& list,
 }
 
 template <class Weight>
-void loop(const PairLoopInput& in, const NeighbourList& list, double* fx, double* fy, double* fz,
-          Weight weight) {
+void loop(const PairLoopInput& in, const NeighbourList& list, double* fx, double* fy, double* fz, Weight weight) {
 #pragma omp parallel for schedule(dynamic, 256) if (use_threads(in.n))
   for (std::size_t i = 0; i < in.n; ++i) {
     const Vec3 f = list.count(i) ? force_on(i, in, list, weight) : Vec3::Zero();
@@ -113,8 +111,7 @@ void loop(const PairLoopInput& in, const NeighbourList& list, double* fx, double
 
 }  // namespace
 
-void pair_force_loop(const PairLoopInput& in, const NeighbourList& list, double s, double* fx,
-                     double* fy, double* fz) {
+void pair_force_loop(const PairLoopInput& in, const NeighbourList& list, double s, double* fx, double* fy, double* fz) {
   if (s == 0.5)
     loop(in, list, fx, fy, fz, WeightHalf{});
   else if (s == 2.0)

@@ -23,7 +23,7 @@ struct PairLoopInput {
 
 // Writes the pair force on every particle into fx, fy, fz (0 for particles without a list),
 // OpenMP parallel over particles, specialised for s = 1/2, s = 2 and general s.
-void pair_force_loop(const PairLoopInput& in, const NeighbourList& list, double weight_exponent,
-                     double* fx, double* fy, double* fz);
+void pair_force_loop(const PairLoopInput& in, const NeighbourList& list, double weight_exponent, double* fx, double* fy,
+                     double* fz);
 
 }  // namespace biofsi::dpd

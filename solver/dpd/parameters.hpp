@@ -26,9 +26,9 @@ private:
 };
 
 struct Parameters {
-  double cutoff = 1.0;           // r_c
-  double kBT = 1.0;              // sigma^2 = 2 gamma kBT (eq. 81)
-  double dt = 0.01;              // time step
+  double cutoff = 1.0;  // r_c
+  double kBT = 1.0;     // sigma^2 = 2 gamma kBT (eq. 81)
+  double dt = 0.01;     // time step
   // Groot-Warren predictor v~ = v + lambda dt f. 0.5 (plain velocity-Verlet) for this fluid:
   // GW's 0.65 was tuned for s = 2 at dt = 0.04; at dt = 0.01 and s = 1/2 the remaining
   // temperature error is +0.5% (tests/dpd/test_temperature.cpp), at the thesis dt = 2.5e-4

@@ -29,9 +29,7 @@ void Particles::reserve(std::size_t n) {
 }
 
 void Particles::set_position(std::size_t i, const Vec3& r) { x[i] = r.x(), y[i] = r.y(), z[i] = r.z(); }
-void Particles::set_velocity(std::size_t i, const Vec3& v) {
-  vx[i] = v.x(), vy[i] = v.y(), vz[i] = v.z();
-}
+void Particles::set_velocity(std::size_t i, const Vec3& v) { vx[i] = v.x(), vy[i] = v.y(), vz[i] = v.z(); }
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz}) apply_permutation(*v, order);

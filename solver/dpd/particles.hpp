@@ -9,10 +9,10 @@
 namespace biofsi::dpd {
 
 struct Particles {
-  std::vector<double> x, y, z;     // positions
-  std::vector<double> vx, vy, vz;  // velocities
-  std::vector<double> fx, fy, fz;  // forces at the current positions
-  std::vector<int> type;           // row/column of the InteractionTable
+  std::vector<double> x, y, z;       // positions
+  std::vector<double> vx, vy, vz;    // velocities
+  std::vector<double> fx, fy, fz;    // forces at the current positions
+  std::vector<int> type;             // row/column of the InteractionTable
   std::vector<std::uint8_t> frozen;  // 1: interacts but is never moved (wall particles)
   // A stable name: the insertion index. The Simulation reorders particles for locality, so
   // code that holds on to a particle must hold its id (see index_by_id), not its index.

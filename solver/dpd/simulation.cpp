@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dpd/pair_kernel.hpp"
 #include "core/pair_random.hpp"
+#include "dpd/pair_kernel.hpp"
 #include "dpd/parallel.hpp"
 #include "dpd/permutation.hpp"
 #include "dpd/walls.hpp"
@@ -28,8 +28,8 @@ std::vector<PairCoefficients> coefficient_table(const Parameters& p) {
 }  // namespace
 
 Simulation::Simulation(const Box& box, const Parameters& params, Particles particles)
-    : box_(box), params_(params), p_(std::move(particles)),
-      cells_(box, params.cutoff + params.skin), list_(params.cutoff + params.skin) {
+    : box_(box), params_(params), p_(std::move(particles)), cells_(box, params.cutoff + params.skin),
+      list_(params.cutoff + params.skin) {
   params_.validate();
   check_types();
   coefficients_ = coefficient_table(params_);
@@ -39,9 +39,9 @@ Simulation::Simulation(const Box& box, const Parameters& params, Particles parti
 void Simulation::check_types() const {
   for (int t : p_.type)
     if (t >= params_.pairs.types())
-      throw std::invalid_argument("dpd: particle type " + std::to_string(t) +
-                                  " has no row in the InteractionTable (types = " +
-                                  std::to_string(params_.pairs.types()) + ")");
+      throw std::invalid_argument(
+          "dpd: particle type " + std::to_string(t) +
+          " has no row in the InteractionTable (types = " + std::to_string(params_.pairs.types()) + ")");
 }
 
 void Simulation::set_reflecting_boundary(std::shared_ptr<const WallGeometry> geometry) {
@@ -158,8 +158,8 @@ void Simulation::advance_fast_particles() {
     wx_[i] = v(0, k), wy_[i] = v(1, k), wz_[i] = v(2, k);
     if (wall_ && reflect(i)) reflected = true;
     if (track)
-      largest_move2_ = std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
-                                                    .squaredNorm());
+      largest_move2_ =
+          std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i])).squaredNorm());
   }
   if (reflected) fast_forces_current_ = false;  // the last fast forces are for the unreflected positions
 }
@@ -215,8 +215,7 @@ void Simulation::advance_positions() {
     p_.set_velocity(i, v_half);
     if (wall_) reflect(i);
     if (track)
-      largest = std::max(largest, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
-                                      .squaredNorm());
+      largest = std::max(largest, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i])).squaredNorm());
   }
   largest_move2_ = track ? largest : INFINITY;
 }
@@ -266,8 +265,8 @@ void Simulation::apply_bounces() {
     wy_[i] = sign * wy_[i] + b.shift.y();
     wz_[i] = sign * wz_[i] + b.shift.z();
     if (track)
-      largest_move2_ = std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i]))
-                                                    .squaredNorm());
+      largest_move2_ =
+          std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i])).squaredNorm());
   }
 }
 
@@ -322,13 +321,24 @@ void Simulation::rebuild_neighbour_list() {
 
 void Simulation::pair_forces() {
   const PairLoopInput in{p_.size(),
-                         p_.x.data(), p_.y.data(), p_.z.data(),
-                         wx_.data(), wy_.data(), wz_.data(),
-                         p_.type.data(), p_.id.data(),
-                         coefficients_.data(), params_.pairs.types(),
-                         box_.length.x(), box_.length.y(), box_.length.z(),
-                         box_.inverse_period(0), box_.inverse_period(1), box_.inverse_period(2),
-                         params_.cutoff, 1.0 / params_.cutoff,
+                         p_.x.data(),
+                         p_.y.data(),
+                         p_.z.data(),
+                         wx_.data(),
+                         wy_.data(),
+                         wz_.data(),
+                         p_.type.data(),
+                         p_.id.data(),
+                         coefficients_.data(),
+                         params_.pairs.types(),
+                         box_.length.x(),
+                         box_.length.y(),
+                         box_.length.z(),
+                         box_.inverse_period(0),
+                         box_.inverse_period(1),
+                         box_.inverse_period(2),
+                         params_.cutoff,
+                         1.0 / params_.cutoff,
                          core::step_key(params_.seed, static_cast<std::uint64_t>(step_))};
   pair_force_loop(in, list_, params_.weight_exponent, p_.fx.data(), p_.fy.data(), p_.fz.data());
 }

@@ -40,7 +40,10 @@ public:
   // called after the pair and body forces at every force evaluation, it adds to
   // particles.fx/fy/fz (find particles by id: the order changes). Empty: none.
   using ForceHook = std::function<void(Particles&)>;
-  void set_external_forces(ForceHook hook) { hook_ = std::move(hook); forces_current_ = false; }
+  void set_external_forces(ForceHook hook) {
+    hook_ = std::move(hook);
+    forces_current_ = false;
+  }
   // Stiff forces on a few particles (a membrane and its bonds), sub-cycled inside each step
   // (impulse r-RESPA, Tuckerman, Berne & Martyna 1992): the particles with these ids get
   // their slow forces (pair, body, the external hook) as half kicks at the two ends of the
@@ -116,8 +119,8 @@ private:
   void compute_fast_forces();
   void advance_fast_particles();
   int fast_substeps_for_step() const;
-  void integrate_fast(int substeps, const Eigen::Matrix3Xd& start, const Eigen::Matrix3Xd& v_start,
-                      Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v);
+  void integrate_fast(int substeps, const Eigen::Matrix3Xd& start, const Eigen::Matrix3Xd& v_start, Eigen::Matrix3Xd& x,
+                      Eigen::Matrix3Xd& v);
   void check_types() const;
 
   Box box_;

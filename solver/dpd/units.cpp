@@ -10,8 +10,8 @@ DpdUnits::DpdUnits(double length_m, double viscosity_pa_s, double energy_j)
     : length_(length_m), viscosity_(viscosity_pa_s), energy_(energy_j) {
   auto require = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("dpd: unit scale ") + name + " = " +
-                                  std::to_string(v) + " is outside the allowed range (0, inf)");
+      throw std::invalid_argument(std::string("dpd: unit scale ") + name + " = " + std::to_string(v) +
+                                  " is outside the allowed range (0, inf)");
   };
   require(length_m, "length"), require(viscosity_pa_s, "viscosity"), require(energy_j, "energy");
 }

@@ -27,8 +27,7 @@ double curvature(const std::vector<double>& z, const std::vector<double>& u, dou
 
 // K = n g / (2 eta): the mean of -c2 on the +g half and +c2 on the -g half, each fitted on
 // the bins whose centre lies more than `margin` from the force reversals.
-double curvature_of(const ProfileSampler& profile, double half, double margin, double* residual,
-                    double* u_max) {
+double curvature_of(const ProfileSampler& profile, double half, double margin, double* residual, double* u_max) {
   const std::vector<double> u = profile.velocity(0);
   double k_sum = 0.0;
   *residual = 0.0;
@@ -56,8 +55,7 @@ MeanError viscosity_from(const std::vector<double>& curvatures, double density, 
 
 }  // namespace
 
-ViscosityMeasurement reverse_poiseuille_viscosity(const Parameters& fluid,
-                                                  const ReversePoiseuilleSetup& setup) {
+ViscosityMeasurement reverse_poiseuille_viscosity(const Parameters& fluid, const ReversePoiseuilleSetup& setup) {
   const auto start = std::chrono::steady_clock::now();
   const Box box(setup.box);
   Simulation sim(box, fluid, random_fluid(box, setup.density, fluid.kBT, fluid.mass, fluid.seed));

@@ -19,12 +19,12 @@ namespace biofsi::dpd {
 struct ReversePoiseuilleSetup {
   Vec3 box = Vec3(8, 8, 16);
   double density = 3.0;
-  double force = 0.05;     // g per particle
-  double warm_up = 40.0;   // time before sampling
+  double force = 0.05;    // g per particle
+  double warm_up = 40.0;  // time before sampling
   int blocks = 8;
   double block_time = 20.0;
-  int bins = 64;           // along z
-  int sample_every = 10;   // steps
+  int bins = 64;          // along z
+  int sample_every = 10;  // steps
 };
 
 struct ViscosityMeasurement {
@@ -38,7 +38,6 @@ struct ViscosityMeasurement {
   double seconds = 0;
 };
 
-ViscosityMeasurement reverse_poiseuille_viscosity(const Parameters& fluid,
-                                                  const ReversePoiseuilleSetup& setup);
+ViscosityMeasurement reverse_poiseuille_viscosity(const Parameters& fluid, const ReversePoiseuilleSetup& setup);
 
 }  // namespace biofsi::dpd

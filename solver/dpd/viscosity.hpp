@@ -9,12 +9,10 @@
 
 namespace biofsi::dpd {
 
-inline double fan_viscosity(double s, double gamma, double density, double kBT, double rc,
-                            double mass = 1.0) {
+inline double fan_viscosity(double s, double gamma, double density, double kBT, double rc, double mass = 1.0) {
   const double p3 = (s + 1) * (s + 2) * (s + 3);
   const double kinetic = 3.0 * mass * kBT * p3 / (16.0 * M_PI * gamma * rc * rc * rc);
-  const double dissipative =
-      16.0 * M_PI * gamma * density * density * std::pow(rc, 5) / (5.0 * p3 * (s + 4) * (s + 5));
+  const double dissipative = 16.0 * M_PI * gamma * density * density * std::pow(rc, 5) / (5.0 * p3 * (s + 4) * (s + 5));
   return kinetic + dissipative;
 }
 

@@ -20,30 +20,25 @@ Vec3 WallGeometry::outward_normal(const Vec3& x) const {
 namespace {
 void require_axis(int axis) {
   if (axis < 0 || axis > 2)
-    throw std::invalid_argument("dpd: wall axis = " + std::to_string(axis) +
-                                " is outside the allowed range [0, 2]");
+    throw std::invalid_argument("dpd: wall axis = " + std::to_string(axis) + " is outside the allowed range [0, 2]");
 }
 }  // namespace
 
-PlanarWalls::PlanarWalls(int axis, double lower, double upper)
-    : axis_(axis), lower_(lower), upper_(upper) {
+PlanarWalls::PlanarWalls(int axis, double lower, double upper) : axis_(axis), lower_(lower), upper_(upper) {
   require_axis(axis);
   if (!(upper > lower))
     throw std::invalid_argument("dpd: PlanarWalls upper = " + std::to_string(upper) +
                                 " must exceed lower = " + std::to_string(lower));
 }
 
-double PlanarWalls::signed_distance(const Vec3& x) const {
-  return std::max(lower_ - x[axis_], x[axis_] - upper_);
-}
+double PlanarWalls::signed_distance(const Vec3& x) const { return std::max(lower_ - x[axis_], x[axis_] - upper_); }
 
 Vec3 PlanarWalls::outward_normal(const Vec3& x) const {
   const double middle = 0.5 * (lower_ + upper_);
   return Vec3::Unit(axis_) * (x[axis_] < middle ? -1.0 : 1.0);
 }
 
-StraightTube::StraightTube(int axis, const Vec3& point, double radius)
-    : axis_(axis), point_(point), radius_(radius) {
+StraightTube::StraightTube(int axis, const Vec3& point, double radius) : axis_(axis), point_(point), radius_(radius) {
   require_axis(axis);
   if (!(radius > 0.0))
     throw std::invalid_argument("dpd: tube radius = " + std::to_string(radius) +
@@ -65,8 +60,7 @@ Vec3 StraightTube::outward_normal(const Vec3& x) const {
 }
 
 Particles fill_with_walls(const Particles& snapshot, const Vec3& snapshot_box, const Box& box,
-                          const WallGeometry& geometry, double wall_thickness, int fluid_type,
-                          int wall_type) {
+                          const WallGeometry& geometry, double wall_thickness, int fluid_type, int wall_type) {
   std::array<int, 3> tiles{};
   for (int a = 0; a < 3; ++a) {
     const double ratio = box.length[a] / snapshot_box[a];

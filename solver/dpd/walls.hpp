@@ -61,7 +61,6 @@ private:
 // are dropped. On periodic axes box.length must be a multiple of snapshot_box so the tiling
 // has no seam.
 Particles fill_with_walls(const Particles& snapshot, const Vec3& snapshot_box, const Box& box,
-                          const WallGeometry& geometry, double wall_thickness, int fluid_type = 0,
-                          int wall_type = 1);
+                          const WallGeometry& geometry, double wall_thickness, int fluid_type = 0, int wall_type = 1);
 
 }  // namespace biofsi::dpd

@@ -67,12 +67,11 @@ void load_checkpoint(Fluid& fluid, const std::filesystem::path& file) {
   const Header expected = header_of(fluid);
   if (!in || std::memcmp(h.magic, magic, sizeof magic) != 0)
     throw std::runtime_error("checkpoint " + file.string() + ": not a biofsi checkpoint");
-  if (h.nx != expected.nx || h.ny != expected.ny || h.nz != expected.nz ||
-      h.collision != expected.collision || h.forcing != expected.forcing ||
-      h.viscosity != expected.viscosity || h.sites != expected.sites)
-    throw std::runtime_error("checkpoint " + file.string() + ": written for a " +
-                             std::to_string(h.nx) + "x" + std::to_string(h.ny) + "x" +
-                             std::to_string(h.nz) + " fluid of another setup than this one");
+  if (h.nx != expected.nx || h.ny != expected.ny || h.nz != expected.nz || h.collision != expected.collision ||
+      h.forcing != expected.forcing || h.viscosity != expected.viscosity || h.sites != expected.sites)
+    throw std::runtime_error("checkpoint " + file.string() + ": written for a " + std::to_string(h.nx) + "x" +
+                             std::to_string(h.ny) + "x" + std::to_string(h.nz) +
+                             " fluid of another setup than this one");
   read(in, fluid.storage().data(), std::size_t(lbm::Q * h.padded_cells));
   if (fluid.setup().forcing == lbm::Forcing::field)
     for (int a = 0; a < 3; ++a) read(in, fluid.force_field(a).data(), fluid.force_field(a).size());

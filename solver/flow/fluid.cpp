@@ -42,8 +42,7 @@ Populations gather(const lbm::LatticeStorage& st, std::ptrdiff_t n, int parity) 
 // The force density component a of W cells from cell n on (Forcing::field:
 // the IB force field), as a pack.
 template <class Var, int W>
-[[gnu::always_inline]] inline lbm::Pack<W> cells_force(const Fluid& fluid,
-                                                       const lbm::CollisionParams& p,
+[[gnu::always_inline]] inline lbm::Pack<W> cells_force(const Fluid& fluid, const lbm::CollisionParams& p,
                                                        std::ptrdiff_t n, int a) {
   if constexpr (Var::forcing == lbm::Forcing::field)  // the field plus the uniform part (fluid.hpp)
     return lbm::load_pack<W>(fluid.force_field(a).data() + n) + lbm::broadcast<W>(p.force[std::size_t(a)]);
@@ -59,13 +58,12 @@ template <class Var, int W>
 // made the kernel bound by L1 loads and stores rather than by memory. MRT and
 // power-law variants gather the block, collide, scatter.
 template <class Var, int W>
-inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n,
-                         const lbm::CollisionParams& p, double omega) {
+inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n, const lbm::CollisionParams& p,
+                         double omega) {
   using P = lbm::Pack<W>;
   const P Fx = cells_force<Var, W>(fluid, p, n, 0), Fy = cells_force<Var, W>(fluid, p, n, 1),
           Fz = cells_force<Var, W>(fluid, p, n, 2);
-  if constexpr (Var::collision == lbm::Collision::bgk &&
-                Var::viscosity == lbm::Viscosity::newtonian) {
+  if constexpr (Var::collision == lbm::Collision::bgk && Var::viscosity == lbm::Viscosity::newtonian) {
     const auto get = [&](int i) { return lbm::load_pack<W>(s.in[i] + n); };
     const auto put = [&](int i, const P& v) { lbm::store_pack<W>(s.out[i] + n, v); };
     const lbm::Moments<P> m = lbm::moments_of<Var::forced, P>(get, Fx, Fy, Fz);
@@ -165,8 +163,7 @@ std::array<StepFunction, 2> pick_variant(const FluidSetup& s) {
 Fluid::Fluid(FluidSetup setup)
     : setup_(std::move(setup)),
       // A Newtonian fluid never reads the table: the default one (n = 1) costs nothing.
-      power_law_tau_(setup_.viscosity == lbm::Viscosity::power_law ? setup_.params.power_law
-                                                                  : lbm::PowerLaw{}),
+      power_law_tau_(setup_.viscosity == lbm::Viscosity::power_law ? setup_.params.power_law : lbm::PowerLaw{}),
       storage_(setup_.extent) {
   if (!(setup_.params.tau > 0.5))
     throw std::invalid_argument("fluid tau = " + std::to_string(setup_.params.tau) +
@@ -187,8 +184,7 @@ void Fluid::build_on_node_sites() {
   for (Face face : boundary::all_faces) {
     const auto& fc = setup_.faces[int(face)];
     if (!boundary::is_link_type(fc.type) && n[boundary::axis_of(face)] < 3)
-      throw std::invalid_argument("boundary " + boundary::to_string(face) + " (" +
-                                  boundary::to_string(fc.type) +
+      throw std::invalid_argument("boundary " + boundary::to_string(face) + " (" + boundary::to_string(fc.type) +
                                   ") needs at least 3 cells across the domain");
   }
   // Every boundary node belongs to the first on-node face that contains it.
@@ -205,8 +201,16 @@ void Fluid::build_on_node_sites() {
           const auto at = [&](int k) {
             return storage_.index(x + k * normal[0], y + k * normal[1], z + k * normal[2]);
           };
-          sites_.push_back({storage_.index(x, y, z), at(1), at(2), face, fc.type, fc.velocity,
-                            fc.density, fc.convective_velocity, {}, false});
+          sites_.push_back({storage_.index(x, y, z),
+                            at(1),
+                            at(2),
+                            face,
+                            fc.type,
+                            fc.velocity,
+                            fc.density,
+                            fc.convective_velocity,
+                            {},
+                            false});
           break;
         }
       }
@@ -248,13 +252,15 @@ Populations Fluid::populations(int x, int y, int z) const {
 
 Vec3 Fluid::force_at(int x, int y, int z) const {
   switch (setup_.forcing) {
-    case lbm::Forcing::uniform: return setup_.params.force;
-    case lbm::Forcing::field: {
-      const auto n = std::size_t(storage_.index(x, y, z));
-      const auto& g = setup_.params.force;
-      return {force_[0][n] + g[0], force_[1][n] + g[1], force_[2][n] + g[2]};
-    }
-    default: return {0, 0, 0};
+  case lbm::Forcing::uniform:
+    return setup_.params.force;
+  case lbm::Forcing::field: {
+    const auto n = std::size_t(storage_.index(x, y, z));
+    const auto& g = setup_.params.force;
+    return {force_[0][n] + g[0], force_[1][n] + g[1], force_[2][n] + g[2]};
+  }
+  default:
+    return {0, 0, 0};
   }
 }
 
@@ -304,8 +310,7 @@ Instability Fluid::find_instability(double max_speed) const {
       for (int x = 0; x < e.nx && !worst.found; ++x) {
         const auto m = moments(x, y, z);
         const double speed = std::sqrt(m.u[0] * m.u[0] + m.u[1] * m.u[1] + m.u[2] * m.u[2]);
-        if (std::isfinite(m.rho) && m.rho > 0 && std::isfinite(speed) && speed <= max_speed)
-          continue;
+        if (std::isfinite(m.rho) && m.rho > 0 && std::isfinite(speed) && speed <= max_speed) continue;
         worst = {true, x, y, z, m.rho, speed, speed / std::sqrt(lattice::cs2), local_tau(x, y, z)};
       }
   return worst;
@@ -315,8 +320,10 @@ std::string Instability::describe(long step) const {
   std::ostringstream s;
   s << "unstable at step " << step << ", cell (" << x << ", " << y << ", " << z << "): rho = " << rho
     << ", |u| = " << speed << " (Mach " << mach << "), local tau = " << tau;
-  if (!(rho > 0) || !std::isfinite(rho)) s << "; density is not positive/finite";
-  else if (mach > 0.5) s << "; Mach number above 0.5: lower the velocity or refine";
+  if (!(rho > 0) || !std::isfinite(rho))
+    s << "; density is not positive/finite";
+  else if (mach > 0.5)
+    s << "; Mach number above 0.5: lower the velocity or refine";
   if (tau < 0.51) s << "; tau close to 1/2: raise the viscosity or refine";
   return s.str();
 }

@@ -111,5 +111,4 @@ private:
   void build_on_node_sites();
 };
 
-
 }  // namespace biofsi::flow

@@ -25,7 +25,8 @@ void write_centreline_csv(const Vessel& vessel, const std::string& path, double 
     // The last sample is taken just before the end so it belongs to this period.
     const double s = k < samples ? k * spacing : std::nextafter(length, 0.0);
     const Vec3 p = c.point(s), t = c.tangent(s), n = vessel.in_plane_normal(s);
-    const double row[] = {s, p.x(), p.y(), p.z(), t.x(), t.y(), t.z(), n.x(), n.y(), n.z(), c.curvature(s), vessel.radius()};
+    const double row[] = {s,     p.x(), p.y(), p.z(), t.x(),          t.y(),
+                          t.z(), n.x(), n.y(), n.z(), c.curvature(s), vessel.radius()};
     for (std::size_t i = 0; i < std::size(row); ++i) out << (i ? "," : "") << core::significant(row[i], 15);
     out << '\n';
   }

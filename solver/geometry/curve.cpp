@@ -30,12 +30,11 @@ CurvePiece CurvePiece::straight(const Vec3& start, const Vec3& direction, double
   return p;
 }
 
-CurvePiece CurvePiece::arc(const Vec3& start, const Vec3& start_tangent,
-                           const Vec3& towards_centre, double radius, double angle) {
+CurvePiece CurvePiece::arc(const Vec3& start, const Vec3& start_tangent, const Vec3& towards_centre, double radius,
+                           double angle) {
   require(radius > 0.0 && std::isfinite(radius),
           "arc radius = " + core::significant(radius, 6) + " is outside (0, inf)");
-  require(angle > 0.0 && angle <= M_PI,
-          "arc angle = " + core::significant(angle, 6) + " is outside (0, pi]");
+  require(angle > 0.0 && angle <= M_PI, "arc angle = " + core::significant(angle, 6) + " is outside (0, pi]");
   const Vec3 t = start_tangent.normalized();
   const Vec3 n = towards_centre.normalized();
   require(std::abs(t.dot(n)) < 1e-12, "arc: towards_centre must be normal to the tangent");
@@ -135,8 +134,7 @@ PiecewiseCurve::Local PiecewiseCurve::locate(double s) const {
     s = std::clamp(s, 0.0, length());
   }
   const auto it = std::upper_bound(offsets_.begin(), offsets_.end(), s);
-  const int piece =
-      std::clamp(static_cast<int>(it - offsets_.begin()) - 1, 0, static_cast<int>(pieces_.size()) - 1);
+  const int piece = std::clamp(static_cast<int>(it - offsets_.begin()) - 1, 0, static_cast<int>(pieces_.size()) - 1);
   return {piece, s - offsets_[piece], shift};
 }
 
@@ -195,11 +193,9 @@ ClosestPoint PiecewiseCurve::closest(const Vec3& x, bool with_arclength) const {
 double PiecewiseCurve::max_tangent_jump() const {
   double jump = 0.0;
   for (std::size_t i = 1; i < pieces_.size(); ++i)
-    jump = std::max(jump, (pieces_[i].tangent(0.0) -
-                           pieces_[i - 1].tangent(pieces_[i - 1].length())).norm());
+    jump = std::max(jump, (pieces_[i].tangent(0.0) - pieces_[i - 1].tangent(pieces_[i - 1].length())).norm());
   if (periodic())
-    jump = std::max(jump, (pieces_.front().tangent(0.0) -
-                           pieces_.back().tangent(pieces_.back().length())).norm());
+    jump = std::max(jump, (pieces_.front().tangent(0.0) - pieces_.back().tangent(pieces_.back().length())).norm());
   return jump;
 }
 
@@ -207,8 +203,7 @@ double PiecewiseCurve::max_position_jump() const {
   double jump = 0.0;
   for (std::size_t i = 1; i < pieces_.size(); ++i)
     jump = std::max(jump, (pieces_[i].start() - pieces_[i - 1].end()).norm());
-  if (periodic())
-    jump = std::max(jump, (pieces_.front().start() + period_ - pieces_.back().end()).norm());
+  if (periodic()) jump = std::max(jump, (pieces_.front().start() + period_ - pieces_.back().end()).norm());
   return jump;
 }
 

@@ -25,8 +25,8 @@ public:
   // Arc of the given radius and turning angle in (0, pi] starting at `start` with unit
   // tangent `start_tangent`, turning towards `towards_centre` (a unit vector normal to the
   // tangent that points from the start to the centre of curvature).
-  static CurvePiece arc(const Vec3& start, const Vec3& start_tangent, const Vec3& towards_centre,
-                        double radius, double angle);
+  static CurvePiece arc(const Vec3& start, const Vec3& start_tangent, const Vec3& towards_centre, double radius,
+                        double angle);
 
   bool is_arc() const { return radius_ > 0.0; }
   double length() const { return length_; }
@@ -50,11 +50,11 @@ public:
 
 private:
   CurvePiece() = default;
-  Vec3 origin_;    // straight: start point; arc: centre of curvature
-  Vec3 e1_, e2_;   // straight: e1 = direction; arc: p(phi) = c + R (cos phi e1 + sin phi e2)
+  Vec3 origin_;   // straight: start point; arc: centre of curvature
+  Vec3 e1_, e2_;  // straight: e1 = direction; arc: p(phi) = c + R (cos phi e1 + sin phi e2)
   double radius_ = 0.0;
   double length_ = 0.0;
-  double sin_angle_ = 0.0, cos_angle_ = 1.0;  // arcs: of the turning angle
+  double sin_angle_ = 0.0, cos_angle_ = 1.0;     // arcs: of the turning angle
   Vec3 bound_centre_, end_point_, end_tangent_;  // the last two cached: closest() needs no trigonometry
   double bound_radius_ = 0.0;
   void set_bounds();

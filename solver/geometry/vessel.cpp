@@ -19,8 +19,7 @@ Vec3 left_of(const Vec3& t) { return Vec3(0.0, -t.z(), t.y()); }
 }  // namespace
 
 Vessel::Vessel(PiecewiseCurve centreline, double diameter, const Vec3& plane_normal)
-    : centreline_(std::move(centreline)), radius_(0.5 * diameter),
-      plane_normal_(plane_normal.normalized()) {
+    : centreline_(std::move(centreline)), radius_(0.5 * diameter), plane_normal_(plane_normal.normalized()) {
   require(diameter > 0.0 && std::isfinite(diameter), "vessel diameter", diameter, "(0, inf)");
   for (const CurvePiece& p : centreline_.pieces())
     require(!p.is_arc() || p.radius() > radius_, "bend radius", p.radius(),
@@ -41,13 +40,10 @@ Vec3 Vessel::outward_normal(const Vec3& x) const {
 
 Vec3 Vessel::flow_direction(const Vec3& x) const { return closest(x, false).tangent; }
 
-Vec3 Vessel::in_plane_normal(double s) const {
-  return plane_normal_.cross(centreline_.tangent(s)).normalized();
-}
+Vec3 Vessel::in_plane_normal(double s) const { return plane_normal_.cross(centreline_.tangent(s)).normalized(); }
 
 Vec3 Vessel::wall_point(double s, double phi) const {
-  return centreline_.point(s) +
-         radius_ * (std::cos(phi) * in_plane_normal(s) + std::sin(phi) * plane_normal_);
+  return centreline_.point(s) + radius_ * (std::cos(phi) * in_plane_normal(s) + std::sin(phi) * plane_normal_);
 }
 
 Eigen::AlignedBox3d Vessel::bounding_box() const {
@@ -72,16 +68,13 @@ Eigen::AlignedBox3d Vessel::bounding_box() const {
 }
 
 void VesselLayout::validate() const {
-  require(diameter > 0.0 && std::isfinite(diameter), "VesselLayout.diameter", diameter,
-          "(0, inf)");
-  require(outer_bend_radius > 0.5 * diameter, "VesselLayout.outer_bend_radius (R1)",
-          outer_bend_radius, "(D/2, inf)");
-  require(middle_bend_radius > 0.5 * diameter, "VesselLayout.middle_bend_radius (R2)",
-          middle_bend_radius, "(D/2, inf)");
-  require(bend_angle > 0.0 && bend_angle <= M_PI / 2.0, "VesselLayout.bend_angle", bend_angle,
-          "(0, pi/2]");
-  require(straight_length >= 0.0 && std::isfinite(straight_length),
-          "VesselLayout.straight_length", straight_length, "[0, inf)");
+  require(diameter > 0.0 && std::isfinite(diameter), "VesselLayout.diameter", diameter, "(0, inf)");
+  require(outer_bend_radius > 0.5 * diameter, "VesselLayout.outer_bend_radius (R1)", outer_bend_radius, "(D/2, inf)");
+  require(middle_bend_radius > 0.5 * diameter, "VesselLayout.middle_bend_radius (R2)", middle_bend_radius,
+          "(D/2, inf)");
+  require(bend_angle > 0.0 && bend_angle <= M_PI / 2.0, "VesselLayout.bend_angle", bend_angle, "(0, pi/2]");
+  require(straight_length >= 0.0 && std::isfinite(straight_length), "VesselLayout.straight_length", straight_length,
+          "[0, inf)");
 }
 
 double VesselLayout::centreline_length() const {
@@ -89,8 +82,7 @@ double VesselLayout::centreline_length() const {
 }
 
 double VesselLayout::curved_period() const {
-  return 2.0 * straight_length +
-         2.0 * (outer_bend_radius + middle_bend_radius) * std::sin(bend_angle);
+  return 2.0 * straight_length + 2.0 * (outer_bend_radius + middle_bend_radius) * std::sin(bend_angle);
 }
 
 Vessel curved_vessel(const VesselLayout& layout) {
@@ -101,23 +93,18 @@ Vessel curved_vessel(const VesselLayout& layout) {
   const Vec3 down(0.0, std::cos(theta), -std::sin(theta));  // heading -theta
   std::vector<CurvePiece> pieces;
   pieces.push_back(CurvePiece::straight(layout.inlet_start, ey, layout.straight_length));
-  pieces.push_back(CurvePiece::arc(pieces.back().end(), ey, left_of(ey),
-                                   layout.outer_bend_radius, theta));
-  pieces.push_back(CurvePiece::arc(pieces.back().end(), up, -left_of(up),
-                                   layout.middle_bend_radius, 2.0 * theta));
-  pieces.push_back(CurvePiece::arc(pieces.back().end(), down, left_of(down),
-                                   layout.outer_bend_radius, theta));
+  pieces.push_back(CurvePiece::arc(pieces.back().end(), ey, left_of(ey), layout.outer_bend_radius, theta));
+  pieces.push_back(CurvePiece::arc(pieces.back().end(), up, -left_of(up), layout.middle_bend_radius, 2.0 * theta));
+  pieces.push_back(CurvePiece::arc(pieces.back().end(), down, left_of(down), layout.outer_bend_radius, theta));
   pieces.push_back(CurvePiece::straight(pieces.back().end(), ey, layout.straight_length));
-  return Vessel(PiecewiseCurve(std::move(pieces), layout.curved_period() * ey),
-                layout.diameter, Vec3::UnitX());
+  return Vessel(PiecewiseCurve(std::move(pieces), layout.curved_period() * ey), layout.diameter, Vec3::UnitX());
 }
 
 Vessel straight_vessel(const VesselLayout& layout) {
   layout.validate();
   const double length = layout.centreline_length();
   std::vector<CurvePiece> pieces{CurvePiece::straight(layout.inlet_start, Vec3::UnitY(), length)};
-  return Vessel(PiecewiseCurve(std::move(pieces), length * Vec3::UnitY()), layout.diameter,
-                Vec3::UnitX());
+  return Vessel(PiecewiseCurve(std::move(pieces), length * Vec3::UnitY()), layout.diameter, Vec3::UnitX());
 }
 
 }  // namespace biofsi::geometry

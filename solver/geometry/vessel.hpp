@@ -80,11 +80,11 @@ private:
 };
 
 struct VesselLayout {
-  double diameter = 14.0;          // D, Table 6.1
-  double outer_bend_radius = 28.0; // R1, Table 6.1 (first and third bend)
-  double middle_bend_radius = 42.0;// R2, Table 6.1 (second bend)
-  double bend_angle = M_PI / 2.0;  // theta, our choice (see above), in (0, pi/2]
-  double straight_length = 30.0;   // L_s, our choice (see above), >= 0
+  double diameter = 14.0;                  // D, Table 6.1
+  double outer_bend_radius = 28.0;         // R1, Table 6.1 (first and third bend)
+  double middle_bend_radius = 42.0;        // R2, Table 6.1 (second bend)
+  double bend_angle = M_PI / 2.0;          // theta, our choice (see above), in (0, pi/2]
+  double straight_length = 30.0;           // L_s, our choice (see above), >= 0
   Vec3 inlet_start = Vec3(0.0, 0.0, 7.0);  // centreline start; default puts O on the lower wall
 
   void validate() const;  // throws std::invalid_argument naming the bad field

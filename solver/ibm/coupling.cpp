@@ -97,8 +97,7 @@ void Coupling::reset_field() {
 
 void Coupling::spread_forces() {
   reset_field();
-  const FieldRef field = {fluid_.force_field(0).data(), fluid_.force_field(1).data(),
-                          fluid_.force_field(2).data()};
+  const FieldRef field = {fluid_.force_field(0).data(), fluid_.force_field(1).data(), fluid_.force_field(2).data()};
   for (Body& b : bodies_) {
     b.points.check();
     refresh_support(b);

@@ -82,7 +82,7 @@ private:
   CouplingOptions options_;
   std::vector<Body> bodies_;
   Eigen::Vector3d background_ = Eigen::Vector3d::Zero();
-  bool field_is_clear_ = false;  // false: the whole field must be zeroed once
+  bool field_is_clear_ = false;          // false: the whole field must be zeroed once
   std::vector<std::ptrdiff_t> touched_;  // cells written by the last spread
   std::vector<double> scratch_;          // zero field for lambda
   std::vector<const Support*> lambda_supports_;

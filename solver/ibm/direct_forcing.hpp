@@ -27,8 +27,8 @@ namespace biofsi::ibm {
 // lambda of every point of every body (bodies whose supports overlap correct
 // each other). scratch: a zero field of the storage's padded size; it is
 // returned zero again (only support cells are touched).
-void tao_lambda(const std::vector<const Support*>& supports,
-                const std::vector<LagrangianPoints*>& bodies, std::vector<double>& scratch);
+void tao_lambda(const std::vector<const Support*>& supports, const std::vector<LagrangianPoints*>& bodies,
+                std::vector<double>& scratch);
 
 // F of eq. 66 from the body's velocity, unforced, density and lambda.
 void direct_force(LagrangianPoints& body, double dt = 1.0);

@@ -8,8 +8,7 @@ namespace biofsi::ibm {
 ImmersedFilament::ImmersedFilament(std::string name, structure::Filament filament, double h)
     : name_(std::move(name)), filament_(std::move(filament)), h_(h) {
   if (filament_.parameters().excess_linear_density <= 0)
-    throw std::invalid_argument("immersed filament '" + name_ +
-                                "': excess_linear_density (rho_d) must be > 0 here");
+    throw std::invalid_argument("immersed filament '" + name_ + "': excess_linear_density (rho_d) must be > 0 here");
   const Eigen::Index np = filament_.points();
   volume_.resize(np);
   for (Eigen::Index i = 0; i < np; ++i) volume_[i] = filament_.lumped_length(i);  // l_i dx^2, dx = 1
@@ -28,8 +27,7 @@ void ImmersedFilament::update(LagrangianPoints& points) {
     throw std::logic_error("immersed filament '" + name_ +
                            "': update() needs the coupling's U*, rho and lambda of every point");
   for (Eigen::Index i = 0; i < np; ++i)
-    drag_coefficient_[i] =
-        2.0 * points.lambda[i] * points.density[i] * volume_[i] / filament_.lumped_length(i);
+    drag_coefficient_[i] = 2.0 * points.lambda[i] * points.density[i] * volume_[i] / filament_.lumped_length(i);
   filament_.set_drag(drag_coefficient_, points.unforced);
   filament_.reset_drag_impulse();
   substeps_ = filament_.advance(1.0);
@@ -40,8 +38,7 @@ void ImmersedFilament::update(LagrangianPoints& points) {
   }
   // The pinned base took no drag momentum: it holds the fluid still like a
   // fixed point of eq. 66 (U = 0).
-  points.force.col(0) =
-      (2.0 * points.lambda[0] * points.density[0]) * (-points.unforced.col(0));
+  points.force.col(0) = (2.0 * points.lambda[0] * points.density[0]) * (-points.unforced.col(0));
   points.position = filament_.positions();
   points.velocity = filament_.velocities();
 }

@@ -14,17 +14,16 @@ Eigen::Matrix3Xd saff_kuijlaars_sphere(int n) {
   for (int k = 1; k <= n; ++k) {
     const double hk = -1.0 + 2.0 * (k - 1) / (n - 1);
     const double theta = std::acos(std::clamp(hk, -1.0, 1.0));
-    if (k == 1 || k == n) phi = 0;
-    else phi = std::fmod(phi + 3.6 / std::sqrt(double(n)) / std::sqrt(1.0 - hk * hk),
-                         2 * std::numbers::pi);
-    X.col(k - 1) << std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-        std::cos(theta);
+    if (k == 1 || k == n)
+      phi = 0;
+    else
+      phi = std::fmod(phi + 3.6 / std::sqrt(double(n)) / std::sqrt(1.0 - hk * hk), 2 * std::numbers::pi);
+    X.col(k - 1) << std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta);
   }
   return X;
 }
 
-LagrangianPoints sphere_points(const std::string& name, int n, double radius,
-                               const Eigen::Vector3d& center, double h) {
+LagrangianPoints sphere_points(const std::string& name, int n, double radius, const Eigen::Vector3d& center, double h) {
   if (!(radius > 0)) throw std::invalid_argument("sphere radius " + std::to_string(radius) + " must be > 0");
   Eigen::Matrix3Xd X = radius * saff_kuijlaars_sphere(n);
   X.colwise() += center;
@@ -38,9 +37,8 @@ RigidTranslation::RigidTranslation(const LagrangianPoints& points, const Eigen::
 void RigidTranslation::place(LagrangianPoints& points, const Eigen::Vector3d& center,
                              const Eigen::Vector3d& velocity) const {
   if (points.size() != offsets_.cols())
-    throw std::invalid_argument("rigid body '" + points.name + "' has " +
-                                std::to_string(points.size()) + " points, its shape " +
-                                std::to_string(offsets_.cols()));
+    throw std::invalid_argument("rigid body '" + points.name + "' has " + std::to_string(points.size()) +
+                                " points, its shape " + std::to_string(offsets_.cols()));
   points.position = offsets_.colwise() + center;
   points.velocity.colwise() = velocity;
 }
@@ -55,8 +53,7 @@ Eigen::Vector3d OscillatingTranslation::acceleration(double t) const {
   return -velocity_amplitude * omega * std::sin(omega * t) * direction;
 }
 
-Eigen::Vector3d fluid_momentum_inside_sphere(const flow::Fluid& fluid,
-                                             const Eigen::Vector3d& center, double radius) {
+Eigen::Vector3d fluid_momentum_inside_sphere(const flow::Fluid& fluid, const Eigen::Vector3d& center, double radius) {
   const auto& e = fluid.extent();
   const int n[3] = {e.nx, e.ny, e.nz};
   int lo[3], hi[3];

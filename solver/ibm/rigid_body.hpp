@@ -18,15 +18,14 @@ Eigen::Matrix3Xd saff_kuijlaars_sphere(int n);
 
 // A spherical shell of radius R (cells) around center: every point carries the
 // volume dV = (4 pi R^2 / n) dx, its share of the surface times one cell.
-LagrangianPoints sphere_points(const std::string& name, int n, double radius,
-                               const Eigen::Vector3d& center, double h = 1.0);
+LagrangianPoints sphere_points(const std::string& name, int n, double radius, const Eigen::Vector3d& center,
+                               double h = 1.0);
 
 // A rigid point set moved by translation: X = center + offset, U = velocity.
 class RigidTranslation {
 public:
   RigidTranslation(const LagrangianPoints& points, const Eigen::Vector3d& center);
-  void place(LagrangianPoints& points, const Eigen::Vector3d& center,
-             const Eigen::Vector3d& velocity) const;
+  void place(LagrangianPoints& points, const Eigen::Vector3d& center, const Eigen::Vector3d& velocity) const;
 
 private:
   Eigen::Matrix3Xd offsets_;
@@ -44,7 +43,6 @@ struct OscillatingTranslation {
 
 // sum of rho u (the half-force velocity, eq. 19) over the cells whose nodes lie
 // within radius of center (dx^3 = 1), visiting only the bounding box.
-Eigen::Vector3d fluid_momentum_inside_sphere(const flow::Fluid& fluid,
-                                             const Eigen::Vector3d& center, double radius);
+Eigen::Vector3d fluid_momentum_inside_sphere(const flow::Fluid& fluid, const Eigen::Vector3d& center, double radius);
 
 }  // namespace biofsi::ibm

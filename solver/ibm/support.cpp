@@ -31,8 +31,10 @@ void Support::build_axis(const Grid& grid, int axis, double X, double h, Axis& o
     const double w = kernel.weight(j - X);
     if (w == 0.0) continue;
     int c = j;
-    if (periodic) c = ((j % n) + n) % n;
-    else if (j < 0 || j >= n) continue;
+    if (periodic)
+      c = ((j % n) + n) % n;
+    else if (j < 0 || j >= n)
+      continue;
     out.coord[std::size_t(out.count)] = c;
     out.weight[std::size_t(out.count)] = w;
     ++out.count;
@@ -50,10 +52,9 @@ void Support::build(const Grid& grid, const Eigen::Matrix3Xd& positions, double 
       const double X = positions(a, p);
       const int n = grid.n[std::size_t(a)];
       if (!std::isfinite(X) || (!grid.periodic[std::size_t(a)] && (X < -0.5 || X >= n - 0.5)))
-        throw std::invalid_argument("Lagrangian point " + std::to_string(p) + ": coordinate " +
-                                    std::to_string(a) + " = " + std::to_string(X) +
-                                    " lies outside the walls [-0.5, " + std::to_string(n - 0.5) +
-                                    ") of that non-periodic axis");
+        throw std::invalid_argument("Lagrangian point " + std::to_string(p) + ": coordinate " + std::to_string(a) +
+                                    " = " + std::to_string(X) + " lies outside the walls [-0.5, " +
+                                    std::to_string(n - 0.5) + ") of that non-periodic axis");
       build_axis(grid, a, X, h, axis_[std::size_t(a)]);
     }
     const Axis &ax = axis_[0], &ay = axis_[1], &az = axis_[2];

@@ -17,8 +17,7 @@ void interpolate(const Support& s, const FieldView& u, Eigen::Matrix3Xd& out) {
   }
 }
 
-void spread(const Support& s, const Eigen::Matrix3Xd& F, const Eigen::VectorXd& dV,
-            const FieldRef& f) {
+void spread(const Support& s, const Eigen::Matrix3Xd& F, const Eigen::VectorXd& dV, const FieldRef& f) {
   for (Eigen::Index p = 0; p < s.points(); ++p) {
     const double load[3] = {F(0, p) * dV[p], F(1, p) * dV[p], F(2, p) * dV[p]};
     for (std::size_t k = s.begin(p); k < s.end(p); ++k) {

@@ -23,8 +23,7 @@ using FieldRef = std::array<double*, 3>;
 // out(:, p) = sum_x u(x) delta(x - X_p).
 void interpolate(const Support& s, const FieldView& u, Eigen::Matrix3Xd& out);
 // f(x) += sum_p F(:, p) dV_p delta(x - X_p).
-void spread(const Support& s, const Eigen::Matrix3Xd& F, const Eigen::VectorXd& dV,
-            const FieldRef& f);
+void spread(const Support& s, const Eigen::Matrix3Xd& F, const Eigen::VectorXd& dV, const FieldRef& f);
 // Scalar versions (Tao's lambda, densities).
 void interpolate(const Support& s, const double* u, Eigen::VectorXd& out);
 void spread(const Support& s, const Eigen::VectorXd& F, const Eigen::VectorXd& dV, double* f);

@@ -6,8 +6,7 @@
 
 namespace biofsi::io {
 
-void write_file_atomically(const std::filesystem::path& file,
-                           const std::function<void(std::ostream&)>& write) {
+void write_file_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write) {
   std::filesystem::path temporary = file;
   temporary += ".tmp-" + std::to_string(::getpid());
   try {

@@ -12,7 +12,6 @@ namespace biofsi::io {
 // it to `file`. If write throws or the stream fails, the temporary is removed,
 // `file` is left as it was, and the error propagates (std::runtime_error
 // naming the file for a stream failure).
-void write_file_atomically(const std::filesystem::path& file,
-                           const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write);
 
 }  // namespace biofsi::io

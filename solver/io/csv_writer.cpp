@@ -9,8 +9,7 @@
 namespace biofsi::io {
 namespace {
 
-std::string header_line(const std::vector<std::string>& numeric, const std::vector<std::string>& text,
-                        CsvOrder order) {
+std::string header_line(const std::vector<std::string>& numeric, const std::vector<std::string>& text, CsvOrder order) {
   std::set<std::string> seen;
   std::string line;
   const bool texts_first = order == CsvOrder::texts_first;

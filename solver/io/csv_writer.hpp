@@ -26,7 +26,7 @@ enum class CsvMode {
 enum class CsvOrder { numbers_first, texts_first };
 
 class CsvWriter {
- public:
+public:
   // Columns: the numeric ones, then the text ones (e.g. an event name), or the reverse.
   // Names must be unique and free of ',', '"' and line breaks
   // (std::invalid_argument). Appending to a file whose header differs is a
@@ -44,7 +44,7 @@ class CsvWriter {
   std::size_t rows_written() const { return rows_; }
   const std::filesystem::path& file() const { return file_; }
 
- private:
+private:
   std::filesystem::path file_;
   std::size_t numeric_count_, text_count_;
   CsvOrder order_;

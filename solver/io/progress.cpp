@@ -28,12 +28,9 @@ ProgressStyle default_style(std::FILE* stream) {
 
 ProgressLine::ProgressLine(std::string label, std::uint64_t total_steps, std::FILE* stream,
                            std::optional<ProgressStyle> style, double log_interval_s)
-    : label_(std::move(label)),
-      total_(total_steps),
-      stream_(stream),
+    : label_(std::move(label)), total_(total_steps), stream_(stream),
       style_(stream ? style.value_or(default_style(stream)) : ProgressStyle::off),
-      interval_s_(style_ == ProgressStyle::log_lines ? log_interval_s : redraw_interval_s),
-      start_time_(now_seconds()),
+      interval_s_(style_ == ProgressStyle::log_lines ? log_interval_s : redraw_interval_s), start_time_(now_seconds()),
       last_draw_(start_time_) {}
 
 ProgressLine::~ProgressLine() { finish(); }

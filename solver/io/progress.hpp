@@ -15,7 +15,7 @@ namespace biofsi::io {
 enum class ProgressStyle { off, redraw, log_lines };
 
 class ProgressLine {
- public:
+public:
   // style: nullopt = redraw on a terminal, log lines otherwise (off without a stream).
   ProgressLine(std::string label, std::uint64_t total_steps, std::FILE* stream = stderr,
                std::optional<ProgressStyle> style = std::nullopt, double log_interval_s = 60.0);
@@ -31,7 +31,7 @@ class ProgressLine {
 
   static constexpr double redraw_interval_s = 0.5;
 
- private:
+private:
   void draw(double now);
 
   std::string label_;

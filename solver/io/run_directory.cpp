@@ -80,13 +80,8 @@ std::vector<std::pair<std::string, std::string>> read_run_json(const fs::path& f
 RunDirectory::RunDirectory(fs::path root) : root_(std::move(root)), started_(steady_seconds()) {}
 
 RunDirectory::RunDirectory(RunDirectory&& other) noexcept
-    : root_(std::move(other.root_)),
-      committed_(other.committed_),
-      closed_(other.closed_),
-      active_(other.active_),
-      created_parent_(std::move(other.created_parent_)),
-      fields_(std::move(other.fields_)),
-      started_(other.started_),
+    : root_(std::move(other.root_)), committed_(other.committed_), closed_(other.closed_), active_(other.active_),
+      created_parent_(std::move(other.created_parent_)), fields_(std::move(other.fields_)), started_(other.started_),
       earlier_wall_seconds_(other.earlier_wall_seconds_) {
   other.active_ = false;
 }
@@ -137,7 +132,8 @@ RunDirectory RunDirectory::create(const fs::path& results_root, const Scene& sce
 }
 
 RunDirectory RunDirectory::reopen(const fs::path& directory) {
-  if (!fs::is_directory(directory)) throw std::runtime_error("cannot reopen run directory " + directory.string() + ": no such folder");
+  if (!fs::is_directory(directory))
+    throw std::runtime_error("cannot reopen run directory " + directory.string() + ": no such folder");
   RunDirectory run(directory);
   run.committed_ = true;
   run.fields_ = read_run_json(run.path("run.json"));

@@ -34,12 +34,12 @@ struct RunInfo {
 enum class RunOutcome { finished, unstable, interrupted, failed };  // interrupted: by SIGINT/SIGTERM
 
 class RunDirectory {
- public:
+public:
   // Creates <results_root>/<scene.name()>/<run_id>/. Without run_id the id is
   // the local start time YYYYmmdd-HHMMSS, with "-2", "-3", ... appended when
   // that folder exists; a given run_id that exists is an error (no overwrite).
-  static RunDirectory create(const std::filesystem::path& results_root, const Scene& scene,
-                             const RunInfo& info = {}, const std::optional<std::string>& run_id = {});
+  static RunDirectory create(const std::filesystem::path& results_root, const Scene& scene, const RunInfo& info = {},
+                             const std::optional<std::string>& run_id = {});
 
   // Reopens a folder made by create() (for resume). It is committed from the
   // start; run.json gets status "running" and a "resumed" time, and close()
@@ -65,7 +65,7 @@ class RunDirectory {
   void close(RunOutcome outcome, const std::string& message = "");
   bool closed() const { return closed_; }
 
- private:
+private:
   explicit RunDirectory(std::filesystem::path root);
   void set(const std::string& field, const std::string& json_literal);
   void write_run_json() const;
@@ -73,10 +73,10 @@ class RunDirectory {
 
   std::filesystem::path root_;
   bool committed_ = false, closed_ = false, active_ = true;
-  std::filesystem::path created_parent_;  // the scene folder, if create() made it
+  std::filesystem::path created_parent_;                     // the scene folder, if create() made it
   std::vector<std::pair<std::string, std::string>> fields_;  // run.json, in order
-  double started_ = 0.0;                  // steady clock, seconds
-  double earlier_wall_seconds_ = 0.0;     // from the sessions before a reopen
+  double started_ = 0.0;                                     // steady clock, seconds
+  double earlier_wall_seconds_ = 0.0;                        // from the sessions before a reopen
 };
 
 }  // namespace biofsi::io

@@ -14,7 +14,7 @@ namespace biofsi::io {
 
 // Builds a Scene from the file's options and the overrides, one check at a time.
 class SceneLoader {
- public:
+public:
   SceneLoader(const SceneSchema& schema, const std::filesystem::path& file)
       : scene_(schema, file), file_prefix_("scene " + file.string()) {}
 
@@ -25,7 +25,7 @@ class SceneLoader {
     return std::move(scene_);
   }
 
- private:
+private:
   struct Raw {
     std::string text;
     Scene::Origin origin;
@@ -64,8 +64,7 @@ class SceneLoader {
       if (option.unregistered) fail(file_prefix_, unknown_key_message(key));
       const auto [it, inserted] = raw_.try_emplace(key, Raw{value, Scene::Origin::file, ""});
       if (!inserted)
-        fail(file_prefix_, "duplicate key '" + key + "' (first '" + it->second.text + "', again '" +
-                               value + "')");
+        fail(file_prefix_, "duplicate key '" + key + "' (first '" + it->second.text + "', again '" + value + "')");
     }
   }
 
@@ -77,15 +76,13 @@ class SceneLoader {
       ++number;
       if (detail::trim(line.substr(0, line.find('#'))) == text) break;
     }
-    return "malformed line " + std::to_string(number) + " '" + text +
-           "' (expected 'key = value' or '[section]')";
+    return "malformed line " + std::to_string(number) + " '" + text + "' (expected 'key = value' or '[section]')";
   }
 
   void read_override(const std::string& assignment) {
     const std::string prefix = "--set " + assignment;
     const auto eq = assignment.find('=');
-    if (eq == std::string::npos || detail::trim(assignment.substr(0, eq)).empty())
-      fail(prefix, "expected key=value");
+    if (eq == std::string::npos || detail::trim(assignment.substr(0, eq)).empty()) fail(prefix, "expected key=value");
     const std::string key = detail::trim(assignment.substr(0, eq));
     const std::string value = detail::trim(assignment.substr(eq + 1));
     if (!scene_.schema_.find(key)) fail(prefix, unknown_key_message(key));
@@ -132,16 +129,13 @@ const Scene::Entry& Scene::entry(const std::string& key, KeyType type) const {
   const KeySpec* spec = schema_.find(key);
   if (!spec) throw std::logic_error("scene: key '" + key + "' is not declared in the schema");
   if (spec->type != type)
-    throw std::logic_error("scene: key '" + key + "' is a " + type_name(spec->type) + ", read as a " +
-                           type_name(type));
+    throw std::logic_error("scene: key '" + key + "' is a " + type_name(spec->type) + ", read as a " + type_name(type));
   return entries_.at(key);
 }
 
 double Scene::real(const std::string& key) const { return std::get<double>(entry(key, KeyType::real).value); }
 long Scene::integer(const std::string& key) const { return std::get<long>(entry(key, KeyType::integer).value); }
-std::string Scene::text(const std::string& key) const {
-  return std::get<std::string>(entry(key, KeyType::text).value);
-}
+std::string Scene::text(const std::string& key) const { return std::get<std::string>(entry(key, KeyType::text).value); }
 bool Scene::flag(const std::string& key) const { return std::get<bool>(entry(key, KeyType::flag).value); }
 std::string Scene::choice(const std::string& key) const {
   return std::get<std::string>(entry(key, KeyType::choice).value);

@@ -44,7 +44,7 @@ struct Range {
   std::optional<double> min, max;
   bool min_inclusive = true, max_inclusive = true;
 
-  static Range at_least(double x) { return {x, std::nullopt, true, true}; }      // [x, inf)
+  static Range at_least(double x) { return {x, std::nullopt, true, true}; }       // [x, inf)
   static Range greater_than(double x) { return {x, std::nullopt, false, true}; }  // (x, inf)
   static Range at_most(double x) { return {std::nullopt, x, true, true}; }        // (-inf, x]
   static Range less_than(double x) { return {std::nullopt, x, true, false}; }     // (-inf, x)
@@ -69,8 +69,8 @@ struct KeySpec {
   std::optional<SceneValue> default_value;  // nullopt: the key is required
   std::string unit;                         // "" for dimensionless / not applicable
   std::string help;
-  Range range;                              // real and integer keys
-  std::vector<std::string> choices;         // choice keys
+  Range range;                       // real and integer keys
+  std::vector<std::string> choices;  // choice keys
 
   std::string section() const;  // "boundary.zmin" for "boundary.zmin.type", "" for "name"
   std::string leaf() const;     // "type"
@@ -80,15 +80,15 @@ struct KeySpec {
 // malformed key name, or a default outside its own range is a programming
 // error (std::logic_error), reported at declaration.
 class SceneSchema {
- public:
-  SceneSchema& real(std::string key, std::optional<double> default_value, std::string unit,
-                    std::string help, Range range = {});
-  SceneSchema& integer(std::string key, std::optional<long> default_value, std::string unit,
-                       std::string help, Range range = {});
+public:
+  SceneSchema& real(std::string key, std::optional<double> default_value, std::string unit, std::string help,
+                    Range range = {});
+  SceneSchema& integer(std::string key, std::optional<long> default_value, std::string unit, std::string help,
+                       Range range = {});
   SceneSchema& text(std::string key, std::optional<std::string> default_value, std::string help);
   SceneSchema& flag(std::string key, bool default_value, std::string help);
-  SceneSchema& choice(std::string key, std::optional<std::string> default_value,
-                      std::vector<std::string> allowed, std::string help);
+  SceneSchema& choice(std::string key, std::optional<std::string> default_value, std::vector<std::string> allowed,
+                      std::string help);
   // A choice among the names of an enumeration (core/enum_names.hpp): its one table gives
   // the allowed names, so the schema and the parser (Scene::choice_of) cannot disagree.
   template <class E>
@@ -96,8 +96,8 @@ class SceneSchema {
     return choice(std::move(key), core::to_string(default_value), core::names_of<E>(), std::move(help));
   }
   // Written "a, b, c" or "a b c".
-  SceneSchema& vector3(std::string key, std::optional<std::array<double, 3>> default_value,
-                       std::string unit, std::string help);
+  SceneSchema& vector3(std::string key, std::optional<std::array<double, 3>> default_value, std::string unit,
+                       std::string help);
 
   const std::vector<KeySpec>& keys() const { return keys_; }  // in declaration order
   const KeySpec* find(const std::string& key) const;          // nullptr if undeclared
@@ -106,14 +106,14 @@ class SceneSchema {
   // A table of every key: key, type, default, unit, range or choices, help.
   std::string help_text() const;
 
- private:
+private:
   SceneSchema& declare(KeySpec spec);
   std::vector<KeySpec> keys_;
   std::map<std::string, std::size_t> index_;
 };
 
 class SceneError : public std::runtime_error {
- public:
+public:
   explicit SceneError(const std::string& message) : std::runtime_error(message) {}
 };
 
@@ -121,7 +121,7 @@ class SceneError : public std::runtime_error {
 // The typed accessors throw std::logic_error for an undeclared key or one of
 // another type: that is a bug in the caller, not in the scene file.
 class Scene {
- public:
+public:
   static Scene load(const SceneSchema& schema, const std::filesystem::path& file,
                     const std::vector<std::string>& overrides = {});
 
@@ -136,7 +136,7 @@ class Scene {
   }
   std::array<double, 3> vector3(const std::string& key) const;
 
-  bool given(const std::string& key) const;  // set in the file or by --set (not a default)
+  bool given(const std::string& key) const;              // set in the file or by --set (not a default)
   std::string value_text(const std::string& key) const;  // canonical text, as write_resolved writes it
 
   const std::filesystem::path& file() const { return file_; }
@@ -152,7 +152,7 @@ class Scene {
   //   "<file or --set>: key 'K' = 'V' <why>", e.g. why = "exceeds domain.nx = 64".
   [[noreturn]] void fail(const std::string& key, const std::string& why) const;
 
- private:
+private:
   enum class Origin { default_value, file, override };
   struct Entry {
     SceneValue value;

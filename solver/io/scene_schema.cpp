@@ -29,11 +29,9 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 bool valid_key_name(const std::string& key) {
-  if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos)
-    return false;
-  return std::all_of(key.begin(), key.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-  });
+  if (key.empty() || key.front() == '.' || key.back() == '.' || key.find("..") != std::string::npos) return false;
+  return std::all_of(key.begin(), key.end(),
+                     [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
 }
 
 std::string choices_text(const KeySpec& spec) {
@@ -64,12 +62,18 @@ std::string Range::describe() const {
 
 const char* type_name(KeyType type) {
   switch (type) {
-    case KeyType::real: return "real";
-    case KeyType::integer: return "integer";
-    case KeyType::text: return "text";
-    case KeyType::flag: return "flag";
-    case KeyType::choice: return "choice";
-    case KeyType::vector3: return "vector3";
+  case KeyType::real:
+    return "real";
+  case KeyType::integer:
+    return "integer";
+  case KeyType::text:
+    return "text";
+  case KeyType::flag:
+    return "flag";
+  case KeyType::choice:
+    return "choice";
+  case KeyType::vector3:
+    return "vector3";
   }
   return "?";
 }
@@ -85,8 +89,7 @@ std::string KeySpec::leaf() const {
 }
 
 SceneSchema& SceneSchema::declare(KeySpec spec) {
-  if (!valid_key_name(spec.key))
-    throw std::logic_error("scene schema: malformed key name '" + spec.key + "'");
+  if (!valid_key_name(spec.key)) throw std::logic_error("scene schema: malformed key name '" + spec.key + "'");
   if (index_.count(spec.key)) throw std::logic_error("scene schema: key '" + spec.key + "' declared twice");
   if (spec.type == KeyType::choice && spec.choices.empty())
     throw std::logic_error("scene schema: choice key '" + spec.key + "' has no allowed values");
@@ -104,8 +107,8 @@ SceneSchema& SceneSchema::declare(KeySpec spec) {
   return *this;
 }
 
-SceneSchema& SceneSchema::real(std::string key, std::optional<double> default_value, std::string unit,
-                               std::string help, Range range) {
+SceneSchema& SceneSchema::real(std::string key, std::optional<double> default_value, std::string unit, std::string help,
+                               Range range) {
   std::optional<SceneValue> d;
   if (default_value) d = *default_value;
   return declare({std::move(key), KeyType::real, d, std::move(unit), std::move(help), range, {}});
@@ -135,8 +138,8 @@ SceneSchema& SceneSchema::choice(std::string key, std::optional<std::string> def
   return declare({std::move(key), KeyType::choice, d, "", std::move(help), {}, std::move(allowed)});
 }
 
-SceneSchema& SceneSchema::vector3(std::string key, std::optional<std::array<double, 3>> default_value,
-                                  std::string unit, std::string help) {
+SceneSchema& SceneSchema::vector3(std::string key, std::optional<std::array<double, 3>> default_value, std::string unit,
+                                  std::string help) {
   std::optional<SceneValue> d;
   if (default_value) d = *default_value;
   return declare({std::move(key), KeyType::vector3, d, std::move(unit), std::move(help), {}, {}});

@@ -87,29 +87,28 @@ std::string trim(const std::string& s) {
 
 SceneValue parse_value(const KeySpec& spec, const std::string& text) {
   switch (spec.type) {
-    case KeyType::real: {
-      const auto x = parse_real(text);
-      if (!x) throw ValueProblem{"is not a real number"};
-      check_range(spec, *x);
-      return *x;
-    }
-    case KeyType::integer: {
-      const auto n = parse_whole<long>(text);
-      if (!n) throw ValueProblem{"is not an integer"};
-      check_range(spec, static_cast<double>(*n));
-      return *n;
-    }
-    case KeyType::text:
-      // '#' would start a comment when the resolved scene is read back.
-      if (text.find_first_of("#\n") != std::string::npos)
-        throw ValueProblem{"cannot contain '#' or a line break"};
-      return text;
-    case KeyType::flag:
-      return parse_flag(text);
-    case KeyType::choice:
-      return parse_choice(spec, text);
-    case KeyType::vector3:
-      return parse_vector3(text);
+  case KeyType::real: {
+    const auto x = parse_real(text);
+    if (!x) throw ValueProblem{"is not a real number"};
+    check_range(spec, *x);
+    return *x;
+  }
+  case KeyType::integer: {
+    const auto n = parse_whole<long>(text);
+    if (!n) throw ValueProblem{"is not an integer"};
+    check_range(spec, static_cast<double>(*n));
+    return *n;
+  }
+  case KeyType::text:
+    // '#' would start a comment when the resolved scene is read back.
+    if (text.find_first_of("#\n") != std::string::npos) throw ValueProblem{"cannot contain '#' or a line break"};
+    return text;
+  case KeyType::flag:
+    return parse_flag(text);
+  case KeyType::choice:
+    return parse_choice(spec, text);
+  case KeyType::vector3:
+    return parse_vector3(text);
   }
   throw ValueProblem{"has an undeclared type"};
 }

@@ -15,11 +15,20 @@ std::string xml_escaped(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+    case '&':
+      out += "&amp;";
+      break;
+    case '<':
+      out += "&lt;";
+      break;
+    case '>':
+      out += "&gt;";
+      break;
+    case '"':
+      out += "&quot;";
+      break;
+    default:
+      out += c;
     }
   }
   return out;
@@ -45,7 +54,7 @@ struct Column {
 
 // Collects the XML body and the appended binary blocks of one VTK XML file.
 class VtkDocument {
- public:
+public:
   explicit VtkDocument(const VtkOptions& options) : options_(options) {}
 
   std::ostringstream& xml() { return xml_; }
@@ -66,8 +75,8 @@ class VtkDocument {
 
   void write(std::ostream& out, const char* dataset_type) const {
     const char* order = std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << dataset_type << "\" version=\"1.0\" byte_order=\""
-        << order << "\" header_type=\"UInt64\">\n"
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << dataset_type << "\" version=\"1.0\" byte_order=\"" << order
+        << "\" header_type=\"UInt64\">\n"
         << xml_.str();
     if (!appended_.empty()) {
       out << "  <AppendedData encoding=\"raw\">\n   _";
@@ -77,7 +86,7 @@ class VtkDocument {
     out << "</VTKFile>\n";
   }
 
- private:
+private:
   bool float32() const { return options_.precision == VtkPrecision::float32; }
   const char* type(const Column& c) const { return c.reals ? (float32() ? "Float32" : "Float64") : "Int64"; }
   std::size_t value_size(const Column& c) const { return c.reals && float32() ? 4 : 8; }
@@ -88,9 +97,12 @@ class VtkDocument {
       xml_ << indent;
       for (int k = 0; k < c.components(); ++k) {
         if (k) xml_ << ' ';
-        if (!c.reals) xml_ << c.integers[i];
-        else if (float32()) xml_ << number(static_cast<float>(c.reals->value(i, k)));
-        else xml_ << number(c.reals->value(i, k));
+        if (!c.reals)
+          xml_ << c.integers[i];
+        else if (float32())
+          xml_ << number(static_cast<float>(c.reals->value(i, k)));
+        else
+          xml_ << number(c.reals->value(i, k));
       }
       xml_ << '\n';
     }
@@ -103,9 +115,12 @@ class VtkDocument {
     constexpr std::size_t chunk = 1 << 20;
     for (std::size_t i = 0; i < c.tuples(); ++i) {
       for (int k = 0; k < c.components(); ++k) {
-        if (!c.reals) append_bytes(buffer, c.integers[i]);
-        else if (float32()) append_bytes(buffer, static_cast<float>(c.reals->value(i, k)));
-        else append_bytes(buffer, c.reals->value(i, k));
+        if (!c.reals)
+          append_bytes(buffer, c.integers[i]);
+        else if (float32())
+          append_bytes(buffer, static_cast<float>(c.reals->value(i, k)));
+        else
+          append_bytes(buffer, c.reals->value(i, k));
       }
       if (buffer.size() >= chunk) out.write(buffer.data(), buffer.size()), buffer.clear();
     }
@@ -206,8 +221,8 @@ void write_vti(const std::filesystem::path& file, const ImageGrid& grid, const s
   VtkDocument doc(options);
   auto& xml = doc.xml();
   xml << "  <ImageData WholeExtent=\"" << extent(grid) << "\" Origin=\"" << number(grid.origin[0]) << ' '
-      << number(grid.origin[1]) << ' ' << number(grid.origin[2]) << "\" Spacing=\"" << number(grid.spacing[0])
-      << ' ' << number(grid.spacing[1]) << ' ' << number(grid.spacing[2]) << "\">\n"
+      << number(grid.origin[1]) << ' ' << number(grid.origin[2]) << "\" Spacing=\"" << number(grid.spacing[0]) << ' '
+      << number(grid.spacing[1]) << ' ' << number(grid.spacing[2]) << "\">\n"
       << "    <Piece Extent=\"" << extent(grid) << "\">\n";
   point_data(doc, arrays, "      ");
   xml << "      <CellData>\n      </CellData>\n    </Piece>\n  </ImageData>\n";

@@ -31,7 +31,7 @@ struct VtkOptions {
 // A view (no copy) of one point-data array with 1 or 3 components: component
 // c of point i is base[c][i * stride]. The data must stay alive during the write.
 class PointArray {
- public:
+public:
   static PointArray scalar(std::string name, std::span<const double> values);
   // A 3-vector held as three separate arrays (structure of arrays).
   static PointArray vector(std::string name, std::span<const double> x, std::span<const double> y,
@@ -44,7 +44,7 @@ class PointArray {
   std::size_t size() const { return size_; }  // number of points
   double value(std::size_t point, int component) const { return base_[component][point * stride_]; }
 
- private:
+private:
   std::string name_;
   int components_ = 1;
   std::array<const double*, 3> base_{};
@@ -56,7 +56,7 @@ class PointArray {
 struct ImageGrid {
   std::array<std::size_t, 3> points{1, 1, 1};  // nx, ny, nz (>= 1)
   std::array<double, 3> origin{0, 0, 0};
-  std::array<double, 3> spacing{1, 1, 1};      // > 0
+  std::array<double, 3> spacing{1, 1, 1};  // > 0
   std::size_t point_count() const { return points[0] * points[1] * points[2]; }
 };
 
@@ -68,7 +68,7 @@ void write_vti(const std::filesystem::path& file, const ImageGrid& grid, const s
 // Points with optional cells; indices refer to `points` (0-based).
 struct PolyData {
   std::vector<std::array<double, 3>> points;
-  bool vertices = false;  // one vertex cell per point, so that a bare point set is drawn
+  bool vertices = false;                             // one vertex cell per point, so that a bare point set is drawn
   std::vector<std::vector<std::int64_t>> polylines;  // each at least 2 points
   std::vector<std::array<std::int64_t, 3>> triangles;
 };
@@ -81,14 +81,14 @@ void write_vtp(const std::filesystem::path& file, const PolyData& mesh, const st
 // A .pvd collection; every add() rewrites the whole file (atomically), so it is
 // complete after each output and a crashed run's series still opens.
 class PvdCollection {
- public:
+public:
   explicit PvdCollection(std::filesystem::path pvd_file);
   // `dataset` is the path the file was written to; the .pvd stores it relative
   // to its own folder so the run directory can be moved.
   void add(double time, const std::filesystem::path& dataset);
   std::size_t size() const { return entries_.size(); }
 
- private:
+private:
   std::filesystem::path file_;
   std::vector<std::pair<double, std::string>> entries_;
 };

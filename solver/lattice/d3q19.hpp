@@ -3,8 +3,8 @@
 // The ordering follows the columns of the MRT matrix M printed in the thesis
 // (after eq. 22), so that M below is exactly the thesis matrix: rest, the six
 // faces (+x,-x,+y,-y,+z,-z), then the xy, xz and yz diagonals.
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 namespace biofsi::lattice {
@@ -19,19 +19,18 @@ constexpr double tau_of_viscosity(double nu) { return 0.5 + nu / cs2; }
 inline double mach_number(double speed) { return speed / std::sqrt(cs2); }
 
 inline constexpr std::array<std::array<int, 3>, Q> c = {{
-    {0, 0, 0},                                                   // 0
-    {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},  {0, -1, 0},            // 1-4
-    {0, 0, 1},   {0, 0, -1},                                     // 5-6
-    {1, 1, 0},   {-1, 1, 0},  {1, -1, 0}, {-1, -1, 0},           // 7-10
-    {1, 0, 1},   {-1, 0, 1},  {1, 0, -1}, {-1, 0, -1},           // 11-14
-    {0, 1, 1},   {0, -1, 1},  {0, 1, -1}, {0, -1, -1},           // 15-18
+    {0, 0, 0},                                       // 0
+    {1, 0, 0}, {-1, 0, 0}, {0, 1, 0},  {0, -1, 0},   // 1-4
+    {0, 0, 1}, {0, 0, -1},                           // 5-6
+    {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},  // 7-10
+    {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},  // 11-14
+    {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1},  // 15-18
 }};
 
 // Exact weights (eq. 10): 1/3 rest, 1/18 faces, 1/36 diagonals.
-inline constexpr std::array<double, Q> w = {
-    1.0 / 3,  1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18,
-    1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36,
-    1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36};
+inline constexpr std::array<double, Q> w = {1.0 / 3,  1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18, 1.0 / 18,
+                                            1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36,
+                                            1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36, 1.0 / 36};
 
 constexpr int find_direction(int x, int y, int z) {
   for (int i = 0; i < Q; ++i)

@@ -104,8 +104,8 @@ struct BlockMoments {
 // Pi = sum_i c_i c_i (f_i - f_i^eq) + (u F + F u)/2 = -2 rho cs2 tau S,
 // returned as its traceless part, xx yy zz xy yz xz.
 template <bool forced, class T, class Get>
-[[gnu::always_inline]] inline void noneq_stress(Get get, const Moments<T>& m, const T& Fx,
-                                                const T& Fy, const T& Fz, T pi[6]) {
+[[gnu::always_inline]] inline void noneq_stress(Get get, const Moments<T>& m, const T& Fx, const T& Fy, const T& Fz,
+                                                T pi[6]) {
   const T ux = m.ux, uy = m.uy, uz = m.uz, rho = m.rho;
   const T uu = 1.5 * (ux * ux + uy * uy + uz * uz);
   for (int k = 0; k < 6; ++k) pi[k] = T{};
@@ -133,18 +133,17 @@ template <bool forced, class T, class Get>
 
 // The same for a single cell given as populations, moments and force.
 template <bool forced>
-inline void corrected_noneq_stress(const double* f, const CellMoments& m, const double* force,
-                                   double pi[6]) {
+inline void corrected_noneq_stress(const double* f, const CellMoments& m, const double* force, double pi[6]) {
   const Moments<double> md{m.rho, m.u[0], m.u[1], m.u[2]};
-  noneq_stress<forced, double>([&](int i) { return f[i]; }, md, forced ? force[0] : 0.0,
-                               forced ? force[1] : 0.0, forced ? force[2] : 0.0, pi);
+  noneq_stress<forced, double>([&](int i) { return f[i]; }, md, forced ? force[0] : 0.0, forced ? force[1] : 0.0,
+                               forced ? force[2] : 0.0, pi);
 }
 
 // sqrt(2 Pi:Pi) / (2 rho cs2): the shear rate times tau, since gammadot =
 // sqrt(2 S:S) and S = -Pi/(2 rho cs2 tau) (eq. 109-112).
 inline double shear_rate_times_tau(const double pi[6], double rho) {
-  const double pp = pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] +
-                    2.0 * (pi[3] * pi[3] + pi[4] * pi[4] + pi[5] * pi[5]);
+  const double pp =
+      pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] + 2.0 * (pi[3] * pi[3] + pi[4] * pi[4] + pi[5] * pi[5]);
   return std::sqrt(2.0 * pp) / (2.0 * rho * lattice::cs2);
 }
 
@@ -167,8 +166,8 @@ template <bool forced, int W>
 inline BlockMoments<W> block_moments(const Block<W>& b) {
   using P = Pack<W>;
   const auto get = [&](int i) { return load_pack<W>(b.f[i]); };
-  const Moments<P> m = moments_of<forced, P>(get, force_pack<forced>(b, 0), force_pack<forced>(b, 1),
-                                             force_pack<forced>(b, 2));
+  const Moments<P> m =
+      moments_of<forced, P>(get, force_pack<forced>(b, 0), force_pack<forced>(b, 1), force_pack<forced>(b, 2));
   BlockMoments<W> bm;
   store_pack<W>(bm.rho, m.rho), store_pack<W>(bm.ux, m.ux);
   store_pack<W>(bm.uy, m.uy), store_pack<W>(bm.uz, m.uz);
@@ -186,8 +185,8 @@ inline void block_tau(const Block<W>& b, const BlockMoments<W>& m, const Collisi
     constexpr bool forced = Var::forced;
     Pack<W> pi_pack[6];
     noneq_stress<forced, Pack<W>>([&](int i) { return load_pack<W>(b.f[i]); }, moments_pack(m),
-                                  force_pack<forced>(b, 0), force_pack<forced>(b, 1),
-                                  force_pack<forced>(b, 2), pi_pack);
+                                  force_pack<forced>(b, 0), force_pack<forced>(b, 1), force_pack<forced>(b, 2),
+                                  pi_pack);
     double pi[6][W], P[W];
     for (int k = 0; k < 6; ++k) store_pack<W>(pi[k], pi_pack[k]);
     for (int w = 0; w < W; ++w) {
@@ -206,8 +205,8 @@ inline void block_tau(const Block<W>& b, const BlockMoments<W>& m, const Collisi
 // in-place update (lattice_storage.hpp). The pair also shares the even part of
 // f^eq: f^eq_(i, opp i) = w_i rho (1 + 4.5 (c_i.u)^2 - 1.5 u.u) +- 3 w_i rho c_i.u.
 template <bool forced, class T, class Get, class Put>
-[[gnu::always_inline]] inline void bgk_update(Get get, Put put, const Moments<T>& m, const T& omega,
-                                              const T& Fx, const T& Fy, const T& Fz) {
+[[gnu::always_inline]] inline void bgk_update(Get get, Put put, const Moments<T>& m, const T& omega, const T& Fx,
+                                              const T& Fy, const T& Fz) {
   const T ux = m.ux, uy = m.uy, uz = m.uz, rho = m.rho;
   const T uu = 1.5 * (ux * ux + uy * uy + uz * uz);
   T uF{}, guo{};
@@ -249,9 +248,8 @@ template <bool forced, int W>
 [[gnu::always_inline]] inline void collide_bgk(Block<W>& b, const BlockMoments<W>& m, const double tau[W]) {
   using P = Pack<W>;
   bgk_update<forced, P>([&](int i) { return load_pack<W>(b.f[i]); },
-                        [&](int i, const P& v) { store_pack<W>(b.f[i], v); }, moments_pack(m),
-                        1.0 / load_pack<W>(tau), force_pack<forced>(b, 0),
-                        force_pack<forced>(b, 1), force_pack<forced>(b, 2));
+                        [&](int i, const P& v) { store_pack<W>(b.f[i], v); }, moments_pack(m), 1.0 / load_pack<W>(tau),
+                        force_pack<forced>(b, 0), force_pack<forced>(b, 1), force_pack<forced>(b, 2));
 }
 
 // MRT with forcing (eq. 20-24): f <- f + M^-1 [ -S (m - m^eq) + (I - S/2) M Fbar ].
@@ -259,7 +257,7 @@ template <bool forced, int W>
 // with every rate 1/tau is BGK exactly.
 template <bool forced, int W>
 [[gnu::always_inline]] inline void collide_mrt(Block<W>& b, const BlockMoments<W>& cm, const double tau[W],
-                        const CollisionParams& p) {
+                                               const CollisionParams& p) {
   using lattice::M;
   using lattice::M_inverse;
   using P = Pack<W>;
@@ -322,8 +320,7 @@ template <bool forced, int W>
   if constexpr (forced) {
     // + (I - S/2) M Fbar, M Fbar in moment space (eq. 20/24; INTERPRETATIONS.md: LBM: MRT
     // forcing in moment space).
-    const P Fx = force_pack<forced>(b, 0), Fy = force_pack<forced>(b, 1),
-            Fz = force_pack<forced>(b, 2);
+    const P Fx = force_pack<forced>(b, 0), Fy = force_pack<forced>(b, 1), Fz = force_pack<forced>(b, 2);
     const P uF = ux * Fx + uy * Fy + uz * Fz;
     const P p3 = 2.0 * (2.0 * ux * Fx - uy * Fy - uz * Fz);
     const P pw = 2.0 * (uy * Fy - uz * Fz);
@@ -382,8 +379,7 @@ inline void collide_block(Block<W>& b, const CollisionParams& p, const PowerLawT
 
 // Single-cell form.
 template <class Var>
-inline void collide_cell(double* f, const double* force, const CollisionParams& p,
-                         const PowerLawTau& power_law_tau) {
+inline void collide_cell(double* f, const double* force, const CollisionParams& p, const PowerLawTau& power_law_tau) {
   Block<1> b;
   for (int i = 0; i < Q; ++i) b.f[i][0] = f[i];
   for (int a = 0; a < 3; ++a) b.force[a][0] = Var::forced ? force[a] : 0.0;

@@ -28,9 +28,7 @@ public:
 
   const Extent& extent() const { return extent_; }
   // Linear index of cell (x, y, z); -1 and n are the ghost layers.
-  std::ptrdiff_t index(int x, int y, int z) const {
-    return (std::ptrdiff_t(z + 1) * sy_ + (y + 1)) * sx_ + (x + 1);
-  }
+  std::ptrdiff_t index(int x, int y, int z) const { return (std::ptrdiff_t(z + 1) * sy_ + (y + 1)) * sx_ + (x + 1); }
   std::ptrdiff_t padded_cells() const { return padded_; }
   // Linear offset of one step along c_i.
   std::ptrdiff_t offset(int i) const { return offset_[i]; }

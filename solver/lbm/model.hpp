@@ -32,17 +32,17 @@ using core::to_string;
 // rate vanishes (the channel centre), for n > 1 it vanishes there (INTERPRETATIONS.md:
 // Power-law: bounds of the local tau).
 struct PowerLaw {
-  double m = 1.0 / 6.0;   // consistency index (lattice units, dx^2 dt^(n-2))
-  double n = 1.0;         // power-law index
+  double m = 1.0 / 6.0;  // consistency index (lattice units, dx^2 dt^(n-2))
+  double n = 1.0;        // power-law index
   double tau_min = 0.5 + 1e-3;
   double tau_max = 10.0;
 };
 
 struct CollisionParams {
-  double tau = 1.0;                 // Newtonian relaxation time, nu = (tau - 1/2)/3 (eq. 11)
-  PowerLaw power_law;               // used when Viscosity::power_law
-  lattice::MrtRates mrt;            // non-hydrodynamic MRT rates (eq. 23)
-  bool mrt_magic = false;           // s_q from Lambda = 3/16 instead of the thesis' 1.2
+  double tau = 1.0;                      // Newtonian relaxation time, nu = (tau - 1/2)/3 (eq. 11)
+  PowerLaw power_law;                    // used when Viscosity::power_law
+  lattice::MrtRates mrt;                 // non-hydrodynamic MRT rates (eq. 23)
+  bool mrt_magic = false;                // s_q from Lambda = 3/16 instead of the thesis' 1.2
   std::array<double, 3> force{0, 0, 0};  // uniform force density (Forcing::uniform)
 };
 

@@ -27,8 +27,8 @@ namespace {
 
 void require(bool ok, const char* key, double value, const char* range) {
   if (!ok)
-    throw std::invalid_argument(std::string("power law: ") + key + " = " + std::to_string(value) +
-                                " is outside " + range);
+    throw std::invalid_argument(std::string("power law: ") + key + " = " + std::to_string(value) + " is outside " +
+                                range);
 }
 
 // ln P at which the unclamped tau equals `tau`: gammadot = ((tau - 1/2) / 3m)^(1/(n-1)).
@@ -44,9 +44,9 @@ PowerLawTau::PowerLawTau(const PowerLaw& pl, int intervals) : pl_(pl), intervals
   require(pl.tau_min > 0.5, "tau_min", pl.tau_min, "(0.5, inf)");
   require(pl.tau_max > pl.tau_min, "tau_max", pl.tau_max, "(tau_min, inf)");
   require(intervals >= 2, "intervals", intervals, "[2, inf)");
-  tau_lo_ = solve_power_law_tau(0.0, pl);           // the zero-shear limit
-  tau_hi_ = pl.n < 1 ? pl.tau_min : pl.tau_max;     // the high-shear limit
-  if (pl.n == 1.0) {  // tau does not depend on P: no table, every P is outside it
+  tau_lo_ = solve_power_law_tau(0.0, pl);        // the zero-shear limit
+  tau_hi_ = pl.n < 1 ? pl.tau_min : pl.tau_max;  // the high-shear limit
+  if (pl.n == 1.0) {                             // tau does not depend on P: no table, every P is outside it
     P_lo_ = P_hi_ = std::numeric_limits<double>::infinity();
     tau_lo_ = tau_hi_ = std::clamp(0.5 + 3.0 * pl.m, pl.tau_min, pl.tau_max);
     return;

@@ -37,8 +37,7 @@ public:
     const Node& a = nodes_[k];
     const Node& b = nodes_[k + 1];
     // Cubic Hermite basis on [0, 1], slopes scaled by the interval h.
-    return (a.tau * (1 + 2 * t) + a.slope_h * t) * u * u +
-           (b.tau * (3 - 2 * t) - b.slope_h * u) * t * t;
+    return (a.tau * (1 + 2 * t) + a.slope_h * t) * u * u + (b.tau * (3 - 2 * t) - b.slope_h * u) * t * t;
   }
 
 private:
@@ -52,8 +51,8 @@ private:
   };
   PowerLaw pl_;
   int intervals_ = 0;
-  double P_lo_ = 0, P_hi_ = 0;          // the table spans [P_lo, P_hi]
-  double tau_lo_ = 0, tau_hi_ = 0;      // the clamped limits of tau for P -> 0 and P -> inf
+  double P_lo_ = 0, P_hi_ = 0;                  // the table spans [P_lo, P_hi]
+  double tau_lo_ = 0, tau_hi_ = 0;              // the clamped limits of tau for P -> 0 and P -> inf
   bool lo_clamped_ = true, hi_clamped_ = true;  // tau reaches its limit at P_lo / P_hi
   double lnP_lo_ = 0, inv_h_ = 0;
   std::vector<Node> nodes_;

@@ -10,13 +10,11 @@ namespace biofsi::membrane {
 namespace {
 void require_non_negative(double k, const char* name) {
   if (!(k >= 0.0))
-    throw std::invalid_argument(std::string("area constraint: ") + name + " = " +
-                                std::to_string(k) + " must be >= 0");
+    throw std::invalid_argument(std::string("area constraint: ") + name + " = " + std::to_string(k) + " must be >= 0");
 }
 
 // Adds -scale * dA_t/dx of triangle t to forces.
-void add_area_force(const Eigen::Matrix3Xd& x, const Triangle& t, double scale,
-                    Eigen::Matrix3Xd& forces) {
+void add_area_force(const Eigen::Matrix3Xd& x, const Triangle& t, double scale, Eigen::Matrix3Xd& forces) {
   const auto gradient = triangle_area_gradient(x, t);
   for (int k = 0; k < 3; ++k) forces.col(t[k]) -= scale * gradient[k];
 }
@@ -27,8 +25,7 @@ GlobalAreaConstraint::GlobalAreaConstraint(const TriangleMesh& mesh, double K_to
   require_non_negative(K_tot, "K_tot");
 }
 
-double GlobalAreaConstraint::add_forces(const Eigen::Matrix3Xd& x,
-                                        Eigen::Matrix3Xd& forces) const {
+double GlobalAreaConstraint::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const {
   check_columns(x, forces, mesh_.vertex_count(), "GlobalAreaConstraint");
   const double excess = surface_area(x, mesh_) - A0_;
   // dE/dx = K_tot (A - A0)/A0 dA/dx.
@@ -37,14 +34,12 @@ double GlobalAreaConstraint::add_forces(const Eigen::Matrix3Xd& x,
   return K_tot_ * excess * excess / (2.0 * A0_);
 }
 
-LocalAreaConstraint::LocalAreaConstraint(const TriangleMesh& mesh, double K_d)
-    : mesh_(mesh), K_d_(K_d) {
+LocalAreaConstraint::LocalAreaConstraint(const TriangleMesh& mesh, double K_d) : mesh_(mesh), K_d_(K_d) {
   require_non_negative(K_d, "K_d");
   for (const Triangle& t : mesh.triangles()) A0_.push_back(triangle_area(mesh.vertices(), t));
 }
 
-double LocalAreaConstraint::add_forces(const Eigen::Matrix3Xd& x,
-                                       Eigen::Matrix3Xd& forces) const {
+double LocalAreaConstraint::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const {
   check_columns(x, forces, mesh_.vertex_count(), "LocalAreaConstraint");
   double energy = 0.0;
   for (std::size_t j = 0; j < A0_.size(); ++j) {

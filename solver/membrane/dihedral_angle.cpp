@@ -4,15 +4,15 @@
 
 namespace biofsi::membrane {
 
-double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                      const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                      const Eigen::Vector3d& d) {
   const Eigen::Vector3d b1 = b - a, b2 = c - b, b3 = d - c;
   const Eigen::Vector3d m = b1.cross(b2), n = b2.cross(b3);
   return std::atan2(-b2.norm() * b1.dot(n), -m.dot(n));
 }
 
-DihedralAngle dihedral_angle_with_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                           const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+DihedralAngle dihedral_angle_with_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                           const Eigen::Vector3d& d) {
   const Eigen::Vector3d b1 = b - a, b2 = c - b, b3 = d - c;
   const Eigen::Vector3d m = b1.cross(b2), n = b2.cross(b3);
   const double length = b2.norm(), length2 = b2.squaredNorm();

@@ -24,13 +24,13 @@
 namespace biofsi::membrane {
 
 struct DihedralAngle {
-  double cos_theta, sin_theta;  // (1, 0) for a degenerate pair
+  double cos_theta, sin_theta;              // (1, 0) for a degenerate pair
   std::array<Eigen::Vector3d, 4> gradient;  // dtheta/da, /db, /dc, /dd
 };
 
-double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                      const Eigen::Vector3d& c, const Eigen::Vector3d& d);
-DihedralAngle dihedral_angle_with_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                           const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+double dihedral_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                      const Eigen::Vector3d& d);
+DihedralAngle dihedral_angle_with_gradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                           const Eigen::Vector3d& d);
 
 }  // namespace biofsi::membrane

@@ -12,10 +12,8 @@ namespace biofsi::membrane {
 
 DihedralBending::DihedralBending(const TriangleMesh& mesh, double k_b, double uniform_theta0)
     : vertex_count_(mesh.vertex_count()), dihedrals_(mesh.dihedrals()), k_b_(k_b) {
-  if (!(k_b >= 0.0))
-    throw std::invalid_argument("DihedralBending: k_b = " + std::to_string(k_b) + " must be >= 0");
-  if (dihedrals_.empty())
-    throw std::invalid_argument("DihedralBending: the mesh has no pair of adjacent triangles");
+  if (!(k_b >= 0.0)) throw std::invalid_argument("DihedralBending: k_b = " + std::to_string(k_b) + " must be >= 0");
+  if (dihedrals_.empty()) throw std::invalid_argument("DihedralBending: the mesh has no pair of adjacent triangles");
   const auto& x = mesh.vertices();
   for (const auto& [a, b, c, d] : dihedrals_) {
     // From the mesh: cos and sin as add_forces computes them, so the reference state's
@@ -36,8 +34,7 @@ double DihedralBending::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& 
   double energy = 0.0;
   for (std::size_t k = 0; k < dihedrals_.size(); ++k) {
     const Dihedral& h = dihedrals_[k];
-    const DihedralAngle angle =
-        dihedral_angle_with_gradient(x.col(h.a), x.col(h.b), x.col(h.c), x.col(h.d));
+    const DihedralAngle angle = dihedral_angle_with_gradient(x.col(h.a), x.col(h.b), x.col(h.c), x.col(h.d));
     // cos and sin of theta - theta0 by the angle-difference identities (no trigonometry).
     const double cos_delta = angle.cos_theta * cos_theta0_[k] + angle.sin_theta * sin_theta0_[k];
     const double sin_delta = angle.sin_theta * cos_theta0_[k] - angle.cos_theta * sin_theta0_[k];

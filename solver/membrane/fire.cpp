@@ -9,25 +9,19 @@
 namespace biofsi::membrane {
 
 namespace {
-double max_column_norm(const Eigen::Matrix3Xd& m) {
-  return m.cols() == 0 ? 0.0 : m.colwise().norm().maxCoeff();
-}
+double max_column_norm(const Eigen::Matrix3Xd& m) { return m.cols() == 0 ? 0.0 : m.colwise().norm().maxCoeff(); }
 }  // namespace
 
 void FireOptions::validate() const {
   const std::pair<const char*, double> positive[] = {
-      {"dt_start", dt_start}, {"dt_max", dt_max}, {"max_move", max_move},
-      {"force_tolerance", force_tolerance}};
+      {"dt_start", dt_start}, {"dt_max", dt_max}, {"max_move", max_move}, {"force_tolerance", force_tolerance}};
   for (const auto& [name, value] : positive)
     if (!(value > 0.0))
-      throw std::invalid_argument(std::string("FireOptions: ") + name + " = " +
-                                  std::to_string(value) + " must be > 0");
-  if (!(dt_grow > 1.0 && dt_shrink > 0.0 && dt_shrink < 1.0 && alpha_start > 0.0 &&
-        alpha_start < 1.0 && alpha_shrink > 0.0 && alpha_shrink < 1.0 && delay_steps >= 0 &&
-        max_steps > 0))
-    throw std::invalid_argument(
-        "FireOptions: need dt_grow > 1, 0 < dt_shrink < 1, 0 < alpha_start < 1, "
-        "0 < alpha_shrink < 1, delay_steps >= 0, max_steps > 0");
+      throw std::invalid_argument(std::string("FireOptions: ") + name + " = " + std::to_string(value) + " must be > 0");
+  if (!(dt_grow > 1.0 && dt_shrink > 0.0 && dt_shrink < 1.0 && alpha_start > 0.0 && alpha_start < 1.0 &&
+        alpha_shrink > 0.0 && alpha_shrink < 1.0 && delay_steps >= 0 && max_steps > 0))
+    throw std::invalid_argument("FireOptions: need dt_grow > 1, 0 < dt_shrink < 1, 0 < alpha_start < 1, "
+                                "0 < alpha_shrink < 1, delay_steps >= 0, max_steps > 0");
 }
 
 FireResult fire_minimise(const ForceField& field, Eigen::Matrix3Xd& x, const FireOptions& o) {

@@ -9,8 +9,7 @@
 namespace biofsi::membrane {
 
 // Unnormalised normal (b - a) x (c - a): twice the area times the unit normal.
-inline Eigen::Vector3d area_vector(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                   const Eigen::Vector3d& c) {
+inline Eigen::Vector3d area_vector(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   return (b - a).cross(c - a);
 }
 
@@ -18,8 +17,7 @@ double triangle_area(const Eigen::Matrix3Xd& x, const Triangle& t);
 
 // dA/dx of one triangle: for vertex a it is (1/2) n x (c - b) with n the unit normal, and
 // cyclic for b and c. Returns the three gradients in the order of t.
-std::array<Eigen::Vector3d, 3> triangle_area_gradient(const Eigen::Matrix3Xd& x,
-                                                      const Triangle& t);
+std::array<Eigen::Vector3d, 3> triangle_area_gradient(const Eigen::Matrix3Xd& x, const Triangle& t);
 
 double surface_area(const Eigen::Matrix3Xd& x, const TriangleMesh& mesh);
 
@@ -28,11 +26,9 @@ double surface_area(const Eigen::Matrix3Xd& x, const TriangleMesh& mesh);
 double enclosed_volume(const Eigen::Matrix3Xd& x, const TriangleMesh& mesh);
 
 // Adds scale * dV/dx to gradient (dV/da = (b x c)/6, cyclic).
-void add_volume_gradient(const Eigen::Matrix3Xd& x, const TriangleMesh& mesh, double scale,
-                         Eigen::Matrix3Xd& gradient);
+void add_volume_gradient(const Eigen::Matrix3Xd& x, const TriangleMesh& mesh, double scale, Eigen::Matrix3Xd& gradient);
 
 // Throws std::invalid_argument unless positions and forces have one column per vertex.
-void check_columns(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& forces, int vertex_count,
-                   const char* who);
+void check_columns(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& forces, int vertex_count, const char* who);
 
 }  // namespace biofsi::membrane

@@ -14,10 +14,8 @@ Membrane::Membrane(const TriangleMesh& reference, const MembraneParameters& para
   const MembraneParameters& p = parameters_;
   if (p.springs) terms_.push_back(std::make_unique<WlcPowSprings>(mesh_, p.wlc));
   if (p.bending) terms_.push_back(std::make_unique<DihedralBending>(mesh_, p.bending_stiffness, p.spontaneous_angle));
-  if (p.global_area)
-    terms_.push_back(std::make_unique<GlobalAreaConstraint>(mesh_, p.global_area_modulus));
-  if (p.local_area)
-    terms_.push_back(std::make_unique<LocalAreaConstraint>(mesh_, p.local_area_modulus));
+  if (p.global_area) terms_.push_back(std::make_unique<GlobalAreaConstraint>(mesh_, p.global_area_modulus));
+  if (p.local_area) terms_.push_back(std::make_unique<LocalAreaConstraint>(mesh_, p.local_area_modulus));
   if (p.volume) terms_.push_back(std::make_unique<VolumeConstraint>(mesh_, p.volume_modulus));
 }
 

@@ -16,8 +16,8 @@ namespace biofsi::membrane {
 struct MembraneParameters {
   bool springs = true, bending = true, global_area = true, local_area = true, volume = true;
   WlcPowParameters wlc;
-  double bending_stiffness = 841.12;   // k_b of eq. 86
-  double spontaneous_angle = NAN;      // theta0 of eq. 86; NaN: per pair from the reference
+  double bending_stiffness = 841.12;    // k_b of eq. 86
+  double spontaneous_angle = NAN;       // theta0 of eq. 86; NaN: per pair from the reference
   double global_area_modulus = 7.83e5;  // K_tot of eq. 87
   double local_area_modulus = 1.21e3;   // K_d of eq. 87
   double volume_modulus = 7.83e5;       // K_v of eq. 88

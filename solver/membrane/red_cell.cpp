@@ -16,8 +16,7 @@ double EvansFungShape::half_thickness(double rho) const {
 
 TriangleMesh red_cell_mesh(int level, const EvansFungShape& shape) {
   if (!(shape.diameter > 0.0))
-    throw std::invalid_argument("red_cell_mesh: diameter = " + std::to_string(shape.diameter) +
-                                " must be > 0");
+    throw std::invalid_argument("red_cell_mesh: diameter = " + std::to_string(shape.diameter) + " must be > 0");
   const TriangleMesh sphere = icosphere(level, 1.0);
   Eigen::Matrix3Xd x = sphere.vertices();
   for (Eigen::Index i = 0; i < x.cols(); ++i) {

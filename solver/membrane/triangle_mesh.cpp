@@ -13,19 +13,16 @@ namespace {
 using DirectedEdges = std::map<std::pair<int, int>, int>;
 
 std::string describe(const Triangle& t) {
-  return "(" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) +
-         ")";
+  return "(" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + ")";
 }
 
 void check_triangle(const Triangle& t, int vertex_count) {
   for (int v : t)
     if (v < 0 || v >= vertex_count)
-      throw std::invalid_argument("TriangleMesh: triangle " + describe(t) + " has vertex index " +
-                                  std::to_string(v) + " outside [0, " +
-                                  std::to_string(vertex_count) + ")");
+      throw std::invalid_argument("TriangleMesh: triangle " + describe(t) + " has vertex index " + std::to_string(v) +
+                                  " outside [0, " + std::to_string(vertex_count) + ")");
   if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-    throw std::invalid_argument("TriangleMesh: triangle " + describe(t) +
-                                " repeats a vertex (degenerate)");
+    throw std::invalid_argument("TriangleMesh: triangle " + describe(t) + " repeats a vertex (degenerate)");
 }
 
 DirectedEdges directed_edges(const std::vector<Triangle>& triangles) {
@@ -36,11 +33,10 @@ DirectedEdges directed_edges(const std::vector<Triangle>& triangles) {
       // The same directed edge twice: either three triangles meet at an edge or two
       // neighbours disagree about which side is outside.
       if (!opposite.emplace(key, t[(k + 2) % 3]).second)
-        throw std::invalid_argument(
-            "TriangleMesh: edge " + std::to_string(key.first) + "->" +
-            std::to_string(key.second) +
-            " occurs twice with the same direction (inconsistent orientation or an edge shared "
-            "by more than two triangles)");
+        throw std::invalid_argument("TriangleMesh: edge " + std::to_string(key.first) + "->" +
+                                    std::to_string(key.second) +
+                                    " occurs twice with the same direction (inconsistent orientation or an edge shared "
+                                    "by more than two triangles)");
     }
   return opposite;
 }
@@ -80,8 +76,7 @@ int TriangleMesh::euler_characteristic() const {
 TriangleMesh TriangleMesh::with_vertices(Eigen::Matrix3Xd vertices) const {
   if (vertices.cols() != vertices_.cols())
     throw std::invalid_argument("TriangleMesh::with_vertices: " + std::to_string(vertices.cols()) +
-                                " vertices given, the mesh has " +
-                                std::to_string(vertices_.cols()));
+                                " vertices given, the mesh has " + std::to_string(vertices_.cols()));
   TriangleMesh copy = *this;
   copy.vertices_ = std::move(vertices);
   return copy;

@@ -9,9 +9,7 @@ namespace biofsi::membrane {
 
 VolumeConstraint::VolumeConstraint(const TriangleMesh& mesh, double K_v)
     : mesh_(mesh), K_v_(K_v), V0_(enclosed_volume(mesh.vertices(), mesh)) {
-  if (!(K_v >= 0.0))
-    throw std::invalid_argument("VolumeConstraint: K_v = " + std::to_string(K_v) +
-                                " must be >= 0");
+  if (!(K_v >= 0.0)) throw std::invalid_argument("VolumeConstraint: K_v = " + std::to_string(K_v) + " must be >= 0");
   if (!(V0_ > 0.0))
     throw std::invalid_argument("VolumeConstraint: reference volume = " + std::to_string(V0_) +
                                 " must be > 0 (inward-oriented triangles?)");

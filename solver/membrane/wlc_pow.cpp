@@ -24,8 +24,8 @@ double inverse_power(double l, double m) { return m == 2.0 ? 1.0 / (l * l) : std
 
 void check_extension(double l, double l_max) {
   if (!(l < l_max))
-    throw std::domain_error("WLC spring: length " + std::to_string(l) + " reached l_max = " +
-                            std::to_string(l_max) + " (x = l/l_max must stay < 1)");
+    throw std::domain_error("WLC spring: length " + std::to_string(l) + " reached l_max = " + std::to_string(l_max) +
+                            " (x = l/l_max must stay < 1)");
 }
 
 }  // namespace
@@ -35,44 +35,37 @@ void WlcPowParameters::validate() const {
   require(x0 > 0.0 && x0 < 1.0, "x0 = " + std::to_string(x0) + " must lie in (0, 1)");
   require(exponent_m > 1.0, "exponent_m = " + std::to_string(exponent_m) + " must be > 1");
   if (std::isnan(persistence_length))
-    require(shear_modulus > 0.0, "shear_modulus = " + std::to_string(shear_modulus) +
-                                     " must be > 0 when persistence_length is not given");
+    require(shear_modulus > 0.0,
+            "shear_modulus = " + std::to_string(shear_modulus) + " must be > 0 when persistence_length is not given");
   else
-    require(persistence_length > 0.0,
-            "persistence_length = " + std::to_string(persistence_length) + " must be > 0");
+    require(persistence_length > 0.0, "persistence_length = " + std::to_string(persistence_length) + " must be > 0");
 }
 
-double wlc_pow_tension(double l, double l_max, double persistence, double k_p, double m,
-                       double kBT) {
+double wlc_pow_tension(double l, double l_max, double persistence, double k_p, double m, double kBT) {
   check_extension(l, l_max);
   return kBT / persistence * wlc_bracket(l / l_max) - k_p * inverse_power(l, m);
 }
 
-double wlc_pow_energy(double l, double l_max, double persistence, double k_p, double m,
-                      double kBT) {
+double wlc_pow_energy(double l, double l_max, double persistence, double k_p, double m, double kBT) {
   check_extension(l, l_max);
   const double x = l / l_max;
   const double wlc = kBT * l_max / (4.0 * persistence) * (3.0 * x * x - 2.0 * x * x * x) / (1.0 - x);
   return wlc + k_p * l * inverse_power(l, m) / (m - 1.0);
 }
 
-double wlc_pow_stiffness(double l, double l_max, double persistence, double k_p, double m,
-                         double kBT) {
+double wlc_pow_stiffness(double l, double l_max, double persistence, double k_p, double m, double kBT) {
   check_extension(l, l_max);
   const double s = 1.0 - l / l_max;
   return kBT / (persistence * l_max) * (0.5 / (s * s * s) + 1.0) + m * k_p * inverse_power(l, m) / l;
 }
 
-double stress_free_power_coefficient(double l0, double x0, double persistence, double m,
-                                     double kBT) {
+double stress_free_power_coefficient(double l0, double x0, double persistence, double m, double kBT) {
   return std::pow(l0, m) * kBT / persistence * wlc_bracket(x0);
 }
 
-double wlc_pow_shear_modulus(double l0, double x0, double persistence, double k_p, double m,
-                             double kBT) {
+double wlc_pow_shear_modulus(double l0, double x0, double persistence, double k_p, double m, double kBT) {
   const double sqrt3 = std::sqrt(3.0), l_max = l0 / x0, s = 1.0 - x0;
-  const double wlc = sqrt3 * kBT / (4.0 * persistence * l_max * x0) *
-                     (x0 / (2.0 * s * s * s) - 0.25 / (s * s) + 0.25);
+  const double wlc = sqrt3 * kBT / (4.0 * persistence * l_max * x0) * (x0 / (2.0 * s * s * s) - 0.25 / (s * s) + 0.25);
   return wlc + sqrt3 * k_p * (m + 1.0) / (4.0 * std::pow(l0, m + 1.0));
 }
 

@@ -38,25 +38,20 @@ struct WlcPowParameters {
 
 // dU/dl of eq. 85 for one spring (positive: attractive). Throws std::domain_error for
 // l >= l_max.
-double wlc_pow_tension(double l, double l_max, double persistence, double k_p, double m,
-                       double kBT);
-double wlc_pow_energy(double l, double l_max, double persistence, double k_p, double m,
-                      double kBT);
+double wlc_pow_tension(double l, double l_max, double persistence, double k_p, double m, double kBT);
+double wlc_pow_energy(double l, double l_max, double persistence, double k_p, double m, double kBT);
 // d^2U/dl^2, the spring's axial stiffness (grows as (1 - x)^-3 towards l_max).
-double wlc_pow_stiffness(double l, double l_max, double persistence, double k_p, double m,
-                         double kBT);
+double wlc_pow_stiffness(double l, double l_max, double persistence, double k_p, double m, double kBT);
 
 // k_p making the spring force vanish at l0 (F10, stress-free model).
-double stress_free_power_coefficient(double l0, double x0, double persistence, double m,
-                                     double kBT);
+double stress_free_power_coefficient(double l0, double x0, double persistence, double m, double kBT);
 
 // Linear shear modulus of a triangular network of identical springs (F10, the linear
 // analysis of the hexagonal network):
 //   mu0 = sqrt3 kBT/(4 p l_max x0) [x0/(2(1-x0)^3) - 1/(4(1-x0)^2) + 1/4]
 //       + sqrt3 k_p (m+1)/(4 l0^(m+1)),
 // i.e. (sqrt3/4)(U''(l0) - U'(l0)/l0); with the stress-free k_p it is (sqrt3/4) U''(l0).
-double wlc_pow_shear_modulus(double l0, double x0, double persistence, double k_p, double m,
-                             double kBT);
+double wlc_pow_shear_modulus(double l0, double x0, double persistence, double k_p, double m, double kBT);
 // The p that gives the stress-free network of springs of length l0 the modulus mu0
 // (mu0 is proportional to 1/p once k_p follows p).
 double persistence_for_shear_modulus(double mu0, double l0, double x0, double m, double kBT);

@@ -17,8 +17,6 @@ double BasalSpring::energy(double theta, double length) const {
   return lever(length) * (0.5 * k * a * a + alpha * a * a * a / 3.0);
 }
 
-bool BasalSpring::is_restoring(double theta, double length) const {
-  return moment(theta, length) * theta > 0.0;
-}
+bool BasalSpring::is_restoring(double theta, double length) const { return moment(theta, length) * theta > 0.0; }
 
-} // namespace biofsi::structure
+}  // namespace biofsi::structure

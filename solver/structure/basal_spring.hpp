@@ -37,8 +37,8 @@
 namespace biofsi::structure {
 
 enum class SpringUnits {
-  MomentPerRadian, // M = k theta + alpha theta|theta|,       k [N m/rad]
-  ForceAtLength,   // M = L (k theta + alpha theta|theta|),   k [N/rad]
+  MomentPerRadian,  // M = k theta + alpha theta|theta|,       k [N m/rad]
+  ForceAtLength,    // M = L (k theta + alpha theta|theta|),   k [N/rad]
 };
 constexpr std::array<core::Named<SpringUnits>, 2> enum_table(SpringUnits) {
   return {{{SpringUnits::ForceAtLength, "force_at_length"}, {SpringUnits::MomentPerRadian, "moment_per_radian"}}};
@@ -46,14 +46,12 @@ constexpr std::array<core::Named<SpringUnits>, 2> enum_table(SpringUnits) {
 using core::to_string;
 
 struct BasalSpring {
-  double k = 0.0;     // linear constant
-  double alpha = 0.0; // quadratic constant (its term takes the sign of theta)
+  double k = 0.0;      // linear constant
+  double alpha = 0.0;  // quadratic constant (its term takes the sign of theta)
   SpringUnits units = SpringUnits::MomentPerRadian;
 
   // Spring moment M(theta) [N m] for a cilium of length `length` (used by ForceAtLength).
-  double moment(double theta, double length) const {
-    return theta * moment_per_angle(theta, length);
-  }
+  double moment(double theta, double length) const { return theta * moment_per_angle(theta, length); }
   // M(theta) / theta = lever (k + alpha |theta|), smooth through theta = 0.
   double moment_per_angle(double theta, double length) const;
   // dM/dtheta at theta [N m/rad].
@@ -67,4 +65,4 @@ private:
   double lever(double length) const { return units == SpringUnits::ForceAtLength ? length : 1.0; }
 };
 
-} // namespace biofsi::structure
+}  // namespace biofsi::structure

@@ -31,7 +31,7 @@
 #include <stdexcept>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry> // cross products of the wall frame
+#include <Eigen/Geometry>  // cross products of the wall frame
 
 #include "structure/basal_spring.hpp"
 #include "structure/filament_diagnostics.hpp"
@@ -39,9 +39,9 @@
 namespace biofsi::structure {
 
 enum class BaseCondition {
-  Hinged,           // pinned, zero moment: X_ss(0) = 0
-  Clamped,          // pinned, tangent along the wall normal
-  RotationalSpring, // pinned, K_b kappa(0) = M(theta) (eq. 76/104 read as a moment balance)
+  Hinged,            // pinned, zero moment: X_ss(0) = 0
+  Clamped,           // pinned, tangent along the wall normal
+  RotationalSpring,  // pinned, K_b kappa(0) = M(theta) (eq. 76/104 read as a moment balance)
 };
 
 // Which basal angle the spring condition K_b kappa(0) = M(theta) uses.
@@ -60,10 +60,10 @@ enum class SpringAngle {
 };
 
 struct FilamentParameters {
-  double length = 1.0;       // L [m]
-  int segments = 20;         // N_b, points = N_b + 1, allowed [4, 100000]
-  double stretching = 1.0e3; // K_s [N], eq. 51; large -> nearly inextensible
-  double bending = 0.0;      // K_b [N m^2]
+  double length = 1.0;        // L [m]
+  int segments = 20;          // N_b, points = N_b + 1, allowed [4, 100000]
+  double stretching = 1.0e3;  // K_s [N], eq. 51; large -> nearly inextensible
+  double bending = 0.0;       // K_b [N m^2]
   // rho_d = (rho_c - rho) A [kg/m], eq. 50; 0 = neutral. (Table 4.1 prints rho_c A =
   // 8.72e-12 kg/m; for d = 0.2 um, (1110 - 1000) pi d^2/4 = 3.46e-12: the caller chooses,
   // INTERPRETATIONS.md: Cilium: linear density.)
@@ -72,7 +72,7 @@ struct FilamentParameters {
   // device to relax to a static state. 0 for physical runs.
   double damping = 0.0;
   BaseCondition base = BaseCondition::Hinged;
-  BasalSpring spring; // used with BaseCondition::RotationalSpring (needs K_b > 0)
+  BasalSpring spring;  // used with BaseCondition::RotationalSpring (needs K_b > 0)
   SpringAngle spring_angle = SpringAngle::FirstSegment;
   Eigen::Vector3d base_position = Eigen::Vector3d::Zero();
   // Wall normal: the direction the undeformed filament points (for the pendulum: down).
@@ -95,7 +95,7 @@ public:
 
 class Filament {
 public:
-  using Points = Eigen::Matrix3Xd; // column i = point i
+  using Points = Eigen::Matrix3Xd;  // column i = point i
 
   // Straight along the wall normal, at rest.
   explicit Filament(const FilamentParameters& parameters);
@@ -214,14 +214,12 @@ private:
 };
 
 // N_b + 1 points on a straight line from the base along `direction`, spacing L/N_b.
-Filament::Points straight_configuration(const FilamentParameters& parameters,
-                                        const Eigen::Vector3d& direction);
+Filament::Points straight_configuration(const FilamentParameters& parameters, const Eigen::Vector3d& direction);
 // The same line, each segment stretched so that its tension (eq. 54) carries a uniform
 // axial load density q [N/m] pulling away from the base: the static axial state of a
 // hanging rope (q = rho g cos(theta)). Starting a swing from it avoids the axial ringing
 // (and the compressed, K_b = 0-unstable tip segments) of releasing an unstretched rope.
-Filament::Points prestretched_configuration(const FilamentParameters& parameters,
-                                            const Eigen::Vector3d& direction,
+Filament::Points prestretched_configuration(const FilamentParameters& parameters, const Eigen::Vector3d& direction,
                                             double axial_load_density);
 
-} // namespace biofsi::structure
+}  // namespace biofsi::structure

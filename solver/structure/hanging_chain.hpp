@@ -17,8 +17,7 @@ namespace biofsi::structure {
 
 class HangingChainSeries {
 public:
-  HangingChainSeries(double length, double gravity, double theta,
-                     double relative_tolerance = 1e-12);
+  HangingChainSeries(double length, double gravity, double theta, double relative_tolerance = 1e-12);
 
   // Horizontal displacement of the point at arc length s (0 = pivot, L = tip) at time t.
   double displacement(double s, double t) const;
@@ -29,8 +28,8 @@ public:
 
 private:
   double length_, gravity_, theta_;
-  std::vector<double> zeros_;        // z_i
-  std::vector<double> coefficients_; // 4 theta L J2(z_i) / (z_i^2 J1(z_i)^2)
+  std::vector<double> zeros_;         // z_i
+  std::vector<double> coefficients_;  // 4 theta L J2(z_i) / (z_i^2 J1(z_i)^2)
 };
 
-} // namespace biofsi::structure
+}  // namespace biofsi::structure

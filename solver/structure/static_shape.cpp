@@ -85,7 +85,8 @@ struct NewtonResult {
 // relative to the load below the tolerance, or a step below step_tolerance ds: the
 // round-off floor of the tension (K_s / ds^2 times 1e-16 of a segment length: measured
 // 6e-8 of a load 1e-3 K_b / L^3 with K_s = 1e4 K_b / L^2), where quadratic convergence stops.
-NewtonResult newton(Residual& residual, Eigen::VectorXd& z, double ds, const StaticShapeOptions& o, int max_iterations) {
+NewtonResult newton(Residual& residual, Eigen::VectorXd& z, double ds, const StaticShapeOptions& o,
+                    int max_iterations) {
   const double scale = std::max(largest_point_norm(residual.load(z)), 1e-300);
   NewtonResult out;
   Eigen::VectorXd r = residual(z);
@@ -153,7 +154,8 @@ StaticShape static_shape(Filament filament, const LoadModel& load, const StaticS
 
 StaticShape static_shape(Filament filament, const Filament::Points& load, const StaticShapeOptions& options) {
   check_load(filament, load);
-  return static_shape(std::move(filament), [&load](const Filament::Points&) { return load; }, options);
+  return static_shape(
+      std::move(filament), [&load](const Filament::Points&) { return load; }, options);
 }
 
 }  // namespace biofsi::structure

@@ -32,8 +32,8 @@ struct StaticShapeOptions {
 
 struct StaticShape {
   Filament::Points positions;  // column 0 = the base
-  int iterations = 0;    // Newton steps in all
-  double residual = 0;  // relative, as in StaticShapeOptions, of the last accepted step
+  int iterations = 0;          // Newton steps in all
+  double residual = 0;         // relative, as in StaticShapeOptions, of the last accepted step
   bool converged = false;
 };
 

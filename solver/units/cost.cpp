@@ -13,7 +13,8 @@ CostEstimate estimate_cost(std::array<long, 3> cells, double steps, double bytes
   for (const long n : cells)
     if (n < 1) throw UnitsError("domain size " + std::to_string(n) + " cells is not allowed: need >= 1");
   if (!(steps >= 0)) throw UnitsError("step count " + core::short_number(steps) + " is not allowed: need >= 0");
-  if (!(bytes_per_cell > 0)) throw UnitsError("bytes per cell " + core::short_number(bytes_per_cell) + " is not allowed: need > 0");
+  if (!(bytes_per_cell > 0))
+    throw UnitsError("bytes per cell " + core::short_number(bytes_per_cell) + " is not allowed: need > 0");
   CostEstimate c;
   c.cells = cells;
   c.cell_count = static_cast<double>(cells[0]) * static_cast<double>(cells[1]) * static_cast<double>(cells[2]);
@@ -38,11 +39,11 @@ void check_tau(double tau, double tau_min) {
 void check_mach(const LatticeUnits& units, double velocity, double mach_max) {
   const double ma = units.mach(velocity);
   if (!(ma <= mach_max))
-    throw UnitsError("Mach number u/c_s = " + core::short_number(ma) + " exceeds the bound " + core::short_number(mach_max) +
-                     " (u = " + core::short_number(velocity) + " m/s = " +
-                     core::short_number(units.to_lattice(velocity, dim::velocity)) + " lattice units, dx = " +
-                     core::short_number(units.dx()) + " m, dt = " + core::short_number(units.dt()) +
-                     " s): lower dt (a smaller tau) or refine dx");
+    throw UnitsError("Mach number u/c_s = " + core::short_number(ma) + " exceeds the bound " +
+                     core::short_number(mach_max) + " (u = " + core::short_number(velocity) +
+                     " m/s = " + core::short_number(units.to_lattice(velocity, dim::velocity)) +
+                     " lattice units, dx = " + core::short_number(units.dx()) +
+                     " m, dt = " + core::short_number(units.dt()) + " s): lower dt (a smaller tau) or refine dx");
 }
 
 void check_memory(const CostEstimate& cost, std::optional<double> memory_budget) {

@@ -12,9 +12,9 @@ struct CostEstimate {
   std::array<long, 3> cells{};  // nx, ny, nz
   double cell_count = 0;        // nx ny nz
   double steps = 0;
-  double cell_updates = 0;      // cell_count * steps
+  double cell_updates = 0;  // cell_count * steps
   double bytes_per_cell = 0;
-  double bytes = 0;             // cell_count * bytes_per_cell
+  double bytes = 0;  // cell_count * bytes_per_cell
 };
 CostEstimate estimate_cost(std::array<long, 3> cells, double steps, double bytes_per_cell);
 

@@ -19,7 +19,8 @@ struct Row {
 
 std::string aligned(const std::vector<Row>& rows) {
   std::size_t name_width = 0, si_width = 0;
-  for (const auto& r : rows) name_width = std::max(name_width, r.name.size()), si_width = std::max(si_width, r.si.size());
+  for (const auto& r : rows)
+    name_width = std::max(name_width, r.name.size()), si_width = std::max(si_width, r.si.size());
   std::string out;
   for (const auto& r : rows) {
     std::string line = r.name + std::string(name_width - r.name.size() + 2, ' ') + r.si;
@@ -66,7 +67,8 @@ std::string describe(const LatticeUnits& u, const FlowDescription& flow) {
   rows.push_back({"steps", core::short_number(flow.steps) + " (" + g(flow.steps * u.dt(), "s") + ")", ""});
   rows.push_back({"cell updates", core::short_number(cost.cell_updates), ""});
   if (flow.bytes_per_cell > 0)
-    rows.push_back({"memory", core::short_number(cost.bytes) + " bytes (" + g(flow.bytes_per_cell) + " bytes/cell)", ""});
+    rows.push_back(
+        {"memory", core::short_number(cost.bytes) + " bytes (" + g(flow.bytes_per_cell) + " bytes/cell)", ""});
   return aligned(rows);
 }
 

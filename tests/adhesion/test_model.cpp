@@ -131,8 +131,8 @@ TEST(AdhesionModel, BondsFormOnlyInsideTheAssociationDistance) {
 
 TEST(AdhesionModel, EachReceptorAndLigandHoldsAtMostOneBond) {
   AdhesionParameters par;
-  par.dt = 1.0;     // every candidate succeeds: maximal competition
-  par.k_off0 = 0.3; // some bonds break each step, freeing ends for new competitions
+  par.dt = 1.0;      // every candidate succeeds: maximal competition
+  par.k_off0 = 0.3;  // some bonds break each step, freeing ends for new competitions
   // Many receptors around few ligands and the other way round.
   const Eigen::Matrix3Xd ligands = random_points(300, Vec3(0, 0, 0), Vec3(1, 1, 0), 3);
   const Eigen::Matrix3Xd receptors = random_points(900, Vec3(0, 0, 0), Vec3(1, 1, 0.09), 4);
@@ -163,8 +163,7 @@ TEST(AdhesionModel, ForcesAreEqualOppositeAndMinusTheEnergyGradient) {
   Eigen::Matrix3Xd fl = Eigen::Matrix3Xd::Zero(3, ligands.cols());
   model.add_forces(receptors, fr, &fl);
   const double scale = par.spring_constant * par.d_on;
-  for (const Bond& b : model.bonds())
-    EXPECT_LT((fr.col(b.receptor) + fl.col(b.ligand)).norm(), 1e-12 * scale);
+  for (const Bond& b : model.bonds()) EXPECT_LT((fr.col(b.receptor) + fl.col(b.ligand)).norm(), 1e-12 * scale);
   EXPECT_LT((fr.rowwise().sum() + fl.rowwise().sum()).norm(), 1e-9 * scale);
   // Central differences of the total spring energy in every receptor coordinate.
   const double h = 1e-7;

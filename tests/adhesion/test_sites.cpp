@@ -31,8 +31,7 @@ Mesh flat_mesh(int n, double h) {
 
 SurfacePatch sphere(double radius) {
   return {[radius](double theta, double phi) {
-            return Eigen::Vector3d(radius * std::sin(theta) * std::cos(phi),
-                                   radius * std::sin(theta) * std::sin(phi),
+            return Eigen::Vector3d(radius * std::sin(theta) * std::cos(phi), radius * std::sin(theta) * std::sin(phi),
                                    radius * std::cos(theta));
           },
           0.0, M_PI, 0.0, 2.0 * M_PI};
@@ -44,8 +43,8 @@ TEST(AdhesionSites, VertexAreasSumToTheMeshArea) {
   const Mesh m = flat_mesh(20, 0.3);
   const Eigen::VectorXd a = vertex_areas(m.vertices, m.triangles);
   EXPECT_NEAR(a.sum(), 36.0, 1e-12);
-  EXPECT_NEAR(a[0], 0.09 / 3.0, 1e-15);         // corner in two triangles of h^2/2
-  EXPECT_NEAR(a[21 * 10 + 10], 0.09, 1e-15);    // interior vertex: six thirds of half squares
+  EXPECT_NEAR(a[0], 0.09 / 3.0, 1e-15);       // corner in two triangles of h^2/2
+  EXPECT_NEAR(a[21 * 10 + 10], 0.09, 1e-15);  // interior vertex: six thirds of half squares
 }
 
 TEST(AdhesionSites, SystematicSampleCountIsFloorOrCeilOfTheExpectedNumber) {
@@ -58,8 +57,7 @@ TEST(AdhesionSites, SystematicSampleCountIsFloorOrCeilOfTheExpectedNumber) {
     EXPECT_TRUE(std::is_sorted(sites.begin(), sites.end()));
     EXPECT_TRUE(std::adjacent_find(sites.begin(), sites.end()) == sites.end());
   }
-  EXPECT_EQ(receptor_sites(m.vertices, m.triangles, 4.63, 3),
-            receptor_sites(m.vertices, m.triangles, 4.63, 3));
+  EXPECT_EQ(receptor_sites(m.vertices, m.triangles, 4.63, 3), receptor_sites(m.vertices, m.triangles, 4.63, 3));
 }
 
 TEST(AdhesionSites, InclusionProbabilityIsDensityTimesArea) {
@@ -105,8 +103,7 @@ TEST(AdhesionSites, LigandsOnASphereAreUniformByArea) {
   // sampler would crowd the poles instead.
   const int bins = 6;
   std::vector<int> count(bins, 0);
-  for (int k = 0; k < l.cols(); ++k)
-    ++count[std::min(bins - 1, static_cast<int>((l(2, k) + R) / (2 * R) * bins))];
+  for (int k = 0; k < l.cols(); ++k) ++count[std::min(bins - 1, static_cast<int>((l(2, k) + R) / (2 * R) * bins))];
   const double expected = static_cast<double>(l.cols()) / bins;
   for (int c : count) EXPECT_NEAR(c, expected, 4.0 * std::sqrt(expected));
   EXPECT_NEAR(l.rowwise().mean().norm(), 0.0, 4.0 * R / std::sqrt(3.0 * l.cols()));

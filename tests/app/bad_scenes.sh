@@ -286,6 +286,14 @@ group_describe() {
   else
     fail "describe: exit $?: $(cat "$work/err")"
   fi
+  # describe takes every scene kind: a cilium scene gets its plan, a ctc scene ctc-describe,
+  # each writing nothing.
+  if (cd "$here" && "$biofsi" describe "$scenes/cilium/smoke.ini" >"$work/out" 2>"$work/err") &&
+     grep -q "^plan: cells_per_length=5 " "$work/out" && [[ -z $(ls -A "$here") ]]; then pass "describe: a cilium scene"
+  else fail "describe cilium: $(cat "$work/out" "$work/err" | head -c 300)"; fi
+  if (cd "$here" && "$biofsi" describe "$scenes/ctc/small.ini" >"$work/out" 2>"$work/err") &&
+     grep -q "force density f .* 128400 N/m^3" "$work/out" && [[ -z $(ls -A "$here") ]]; then pass "describe: a ctc scene"
+  else fail "describe ctc: $(cat "$work/out" "$work/err" | head -c 300)"; fi
   if "$biofsi" keys >"$work/out" 2>"$work/err" && grep -q "^boundary.zmax.convective_velocity  *real" "$work/out" &&
     grep -q "^fluid.tau  *real  *1  *dt  *(0.5, inf)" "$work/out"; then
     pass "keys: the schema table"

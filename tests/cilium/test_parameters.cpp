@@ -19,9 +19,9 @@ TEST(CiliumParameters, BaselineBoxAndDimensionlessNumbers) {
   EXPECT_EQ(s.extent.ny, 16);
   EXPECT_EQ(s.extent.nz, 40);  // H_d = D/2 = 2L
   const double nu = (r.tau - 0.5) / 3, D = 2.0 * s.extent.nz;
-  EXPECT_NEAR(s.peak_velocity * D / nu, 0.2, 1e-12);                              // Re_peak
-  EXPECT_NEAR(D * std::sqrt(2 * std::numbers::pi / s.period / nu), 0.6, 1e-12);    // Wo
-  EXPECT_NEAR(s.drive_amplitude, 8 * s.peak_velocity * nu / (D * D), 1e-15);       // eq. 102
+  EXPECT_NEAR(s.peak_velocity * D / nu, 0.2, 1e-12);                             // Re_peak
+  EXPECT_NEAR(D * std::sqrt(2 * std::numbers::pi / s.period / nu), 0.6, 1e-12);  // Wo
+  EXPECT_NEAR(s.drive_amplitude, 8 * s.peak_velocity * nu / (D * D), 1e-15);     // eq. 102
   EXPECT_NEAR(s.filament.length, 20, 0);
   EXPECT_EQ(s.filament.segments, 20);  // ds = dx
   EXPECT_DOUBLE_EQ(s.h, 1.0);          // radius 0.1 um < dx = 0.3 um: h = dx

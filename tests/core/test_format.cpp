@@ -23,9 +23,8 @@ std::string printf_g(double x, int digits) {
 // The values where %g is easiest to get wrong: signed zero, the non-finite ones, the
 // smallest subnormal, the largest double, the switch to the exponent form, halfway cases.
 std::vector<double> awkward_values() {
-  return {0.0,    -0.0,    NAN,      INFINITY, -INFINITY, 5e-324,   1.7976931348623157e308,
-          1e-5,   1e-4,    999999.5, 1e6,      0.5,       2.5,      0.125,
-          9.9995, -0.1,    1.0 / 3,  123456789012.0, 55851.0,  -2.25e-7};
+  return {0.0, -0.0, NAN,   INFINITY, -INFINITY, 5e-324,  1.7976931348623157e308, 1e-5,    1e-4,    999999.5, 1e6,
+          0.5, 2.5,  0.125, 9.9995,   -0.1,      1.0 / 3, 123456789012.0,         55851.0, -2.25e-7};
 }
 
 // The files' digits must stay those of printf (CSV tables, checkpoints, VTK compared byte for byte).
@@ -51,7 +50,7 @@ TEST(Format, CsvAndExactDigits) {
 TEST(Format, ShortestReadsBackAndKeepsTheExponentForm) {
   EXPECT_EQ(shortest_number(0.5), "0.5");
   EXPECT_EQ(shortest_number(1e-6), "1e-06");
-  EXPECT_EQ(shortest_number(1e6), "1e+06");  // fmt's shortest form would write 1000000
+  EXPECT_EQ(shortest_number(1e6), "1e+06");     // fmt's shortest form would write 1000000
   EXPECT_EQ(shortest_number(100000), "1e+05");  // the shorter of the two forms
   EXPECT_EQ(shortest_number(123456), "123456");
   EXPECT_EQ(shortest_number(INFINITY), "inf");

@@ -21,12 +21,12 @@ using namespace biofsi::ctc;
 
 namespace {
 
-constexpr double impact_speed = 37.6; // the bend-3 event's normal speed
+constexpr double impact_speed = 37.6;  // the bend-3 event's normal speed
 
 CtcParameters impact_case(double dt) {
   CtcParameters p = small_straight_case();
   p.fluid.dt = dt;
-  p.fluid.force_density = 45.0; // the event's drive
+  p.fluid.force_density = 45.0;  // the event's drive
   return p;
 }
 
@@ -34,10 +34,9 @@ void throw_at_the_wall(double dt) {
   const CtcParameters p = impact_case(dt);
   CtcSystem system(p);
   const double v0 = system.cell_state().volume;
-  long cell_particles = 0; // vertices and cytoplasm, of mass 1: what the launch sets moving
-  for (int t : system.fluid().particles().type)
-    cell_particles += t == vertex || t == cytoplasm;
-  system.launch_cell(Vec3(0.0, 0.0, -impact_speed)); // towards the lower wall, 1.5 away
+  long cell_particles = 0;  // vertices and cytoplasm, of mass 1: what the launch sets moving
+  for (int t : system.fluid().particles().type) cell_particles += t == vertex || t == cytoplasm;
+  system.launch_cell(Vec3(0.0, 0.0, -impact_speed));  // towards the lower wall, 1.5 away
   double closest = INFINITY, fastest = 0, volume_change = 0;
   const long steps = std::lround(0.12 / dt);
   for (long n = 0; n < steps; ++n) {
@@ -50,9 +49,8 @@ void throw_at_the_wall(double dt) {
   }
   std::printf("dt = %g: %ld steps, %ld membrane contacts, %ld pinned, closest wall approach %.3g, "
               "largest |V/V0 - 1| %.3g, fastest approach %.1f\n",
-              dt, steps, system.membrane_contacts(), system.pinned_particles(), closest,
-              volume_change, fastest);
-  EXPECT_LT(closest, 0.05); // the membrane reached the wall: this was an impact
+              dt, steps, system.membrane_contacts(), system.pinned_particles(), closest, volume_change, fastest);
+  EXPECT_LT(closest, 0.05);  // the membrane reached the wall: this was an impact
   EXPECT_EQ(system.pinned_particles(), 0);
   // The enclosed volume is held by the volume constraint, K_v (V - V0)^2 / (2 V0) (eq. 88),
   // which can store at most the energy the impact brings: the launch's kinetic energy
@@ -60,20 +58,16 @@ void throw_at_the_wall(double dt) {
   // 1 % of it (f/n = 15 along the vessel over 0.12 time units: 15 x 0.11 per particle, and
   // 1.5 kBT, against U^2 / 2 = 707). So |V/V0 - 1| <= sqrt(1.01 M U^2 / (K_v V0)) (0.15 for
   // this cell). The count of particles inside is exact: 0 leaks every step.
-  const double bound = std::sqrt(1.01 * double(cell_particles) * impact_speed * impact_speed /
-                                 (p.cell.membrane.volume_modulus * v0));
+  const double bound =
+      std::sqrt(1.01 * double(cell_particles) * impact_speed * impact_speed / (p.cell.membrane.volume_modulus * v0));
   std::printf("volume change bound %.3g\n", bound);
   EXPECT_LT(volume_change, bound);
 }
 
-} // namespace
+}  // namespace
 
-TEST(CtcImpact, HardestImpactLeaksNothingAtDt) {
-  throw_at_the_wall(1e-3);
-}
-TEST(CtcImpact, HardestImpactLeaksNothingAtTwiceDt) {
-  throw_at_the_wall(2e-3);
-}
+TEST(CtcImpact, HardestImpactLeaksNothingAtDt) { throw_at_the_wall(1e-3); }
+TEST(CtcImpact, HardestImpactLeaksNothingAtTwiceDt) { throw_at_the_wall(2e-3); }
 
 namespace {
 
@@ -83,18 +77,16 @@ std::vector<double> impact_with_threads(int threads, long& contacts) {
   omp_set_num_threads(threads);
   CtcSystem system(impact_case(1e-3));
   system.launch_cell(Vec3(0.0, 0.0, -impact_speed));
-  for (int n = 0; n < 40; ++n)
-    system.step();
+  for (int n = 0; n < 40; ++n) system.step();
   contacts = system.membrane_contacts();
   const biofsi::dpd::Particles& p = system.fluid().particles();
   std::vector<double> state;
   for (std::uint32_t i : p.index_by_id())
-    for (double v : {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]})
-      state.push_back(v);
+    for (double v : {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i]}) state.push_back(v);
   return state;
 }
 
-} // namespace
+}  // namespace
 
 TEST(CtcImpact, BitwiseTheSameOnOneAndTwoThreads) {
   const int saved = omp_get_max_threads();
@@ -102,7 +94,7 @@ TEST(CtcImpact, BitwiseTheSameOnOneAndTwoThreads) {
   const std::vector<double> one = impact_with_threads(1, contacts_one);
   const std::vector<double> two = impact_with_threads(2, contacts_two);
   omp_set_num_threads(saved);
-  EXPECT_GT(contacts_one, 0); // the sweep bounced particles in this stretch
+  EXPECT_GT(contacts_one, 0);  // the sweep bounced particles in this stretch
   EXPECT_EQ(contacts_one, contacts_two);
-  EXPECT_TRUE(one == two); // bit for bit (== on doubles), every particle
+  EXPECT_TRUE(one == two);  // bit for bit (== on doubles), every particle
 }

@@ -26,10 +26,8 @@ constexpr double R = 2.5;
 // point puts it on the wrong side is mirrored through the tangent plane there.
 Vec3 old_check(const MembraneSurface& end_surface, const Vec3& x, int side) {
   SurfacePoint s;
-  if (!end_surface.near_surface(x) || !end_surface.nearest(x, s))
-    return x;
-  if ((side > 0) == (s.distance >= 0))
-    return x;
+  if (!end_surface.near_surface(x) || !end_surface.nearest(x, s)) return x;
+  if ((side > 0) == (s.distance >= 0)) return x;
   return x - 2.0 * s.distance * s.normal;
 }
 
@@ -39,7 +37,7 @@ MembraneSurface surface_at(const biofsi::membrane::TriangleMesh& mesh, const Eig
   return s;
 }
 
-} // namespace
+}  // namespace
 
 // A sphere rising at V = 30 (0.03 per step, the chapter-6 impact speeds) and a particle
 // falling 1.5 through it in one step (deeper than the old check's reach): it meets the
@@ -51,16 +49,14 @@ TEST(MembraneSweep, FastParticleThroughAMovingFaceEdgeAndVertexBouncesBack) {
   MembraneSweep sweep(mesh);
   sweep.update(start, end, dt);
   const MembraneSurface after = surface_at(mesh, end);
-  int top = 0; // the triangle whose centroid is highest
+  int top = 0;  // the triangle whose centroid is highest
   const auto centroid = [&](int t) {
     Vec3 c = Vec3::Zero();
-    for (int k : mesh.triangles()[t])
-      c += start.col(k) / 3.0;
+    for (int k : mesh.triangles()[t]) c += start.col(k) / 3.0;
     return c;
   };
   for (int t = 0; t < static_cast<int>(mesh.triangles().size()); ++t)
-    if (centroid(t).z() > centroid(top).z())
-      top = t;
+    if (centroid(t).z() > centroid(top).z()) top = t;
   const auto& tri = mesh.triangles()[top];
   const Vec3 a = start.col(tri[0]), b = start.col(tri[1]);
   const Vec3 n = (b - a).cross(start.col(tri[2]) - a).normalized();
@@ -68,21 +64,20 @@ TEST(MembraneSweep, FastParticleThroughAMovingFaceEdgeAndVertexBouncesBack) {
   for (const Vec3& aim : {centroid(top), Vec3(0.5 * (a + b)), a}) {
     const Vec3 p0 = aim + 0.2 * n, p1 = aim - 1.3 * n;
     ASSERT_FALSE(surface_at(mesh, start).inside(p0));
-    ASSERT_TRUE(after.inside(p1)); // the unchecked path ends in the cell
+    ASSERT_TRUE(after.inside(p1));  // the unchecked path ends in the cell
     const MembraneSweep::Path path = sweep.resolve(p0, p1, 1);
     ASSERT_EQ(path.contacts, 1);
     EXPECT_FALSE(path.pinned);
     EXPECT_FALSE(after.inside(path.position));
     EXPECT_TRUE(path.reverse);
-    EXPECT_NEAR((path.shift - 2.0 * V).norm(), 0.0, 1e-9); // u = V: a translation
+    EXPECT_NEAR((path.shift - 2.0 * V).norm(), 0.0, 1e-9);  // u = V: a translation
     // The plane through the aim point (on the top face, or its edge or vertex) moves at V . n.
     const double tau = 0.2 / (1.5 + V.dot(n) * dt);
     const Vec3 hit = p0 + tau * (p1 - p0), s = (p1 - p0) / dt;
     EXPECT_NEAR((path.position - (hit + (1 - tau) * dt * (2.0 * V - s))).norm(), 0.0, 1e-8);
-    if (after.inside(old_check(after, p1, 1)))
-      ++old_leaks;
+    if (after.inside(old_check(after, p1, 1))) ++old_leaks;
   }
-  EXPECT_EQ(old_leaks, 3); // the old check misses all three: the end is beyond its reach
+  EXPECT_EQ(old_leaks, 3);  // the old check misses all three: the end is beyond its reach
 }
 
 // Random paths of up to 1.2 (fast) from both sides of a sphere that moves by 0.03 and whose
@@ -96,8 +91,7 @@ TEST(MembraneSweep, RandomFastPathsNeverEndOnTheWrongSide) {
   const Eigen::Matrix3Xd start = mesh.vertices();
   Eigen::Matrix3Xd end = start;
   const Vec3 drift(0.01, -0.02, 0.03);
-  for (Eigen::Index k = 0; k < end.cols(); ++k)
-    end.col(k) += drift + 0.02 * random();
+  for (Eigen::Index k = 0; k < end.cols(); ++k) end.col(k) += drift + 0.02 * random();
   MembraneSweep sweep(mesh);
   sweep.update(start, end, dt);
   const MembraneSurface before = surface_at(mesh, start), after = surface_at(mesh, end);
@@ -112,10 +106,9 @@ TEST(MembraneSweep, RandomFastPathsNeverEndOnTheWrongSide) {
       EXPECT_EQ(path.position, p1);
     }
     contacts += path.contacts > 0, pinned += path.pinned;
-    if (after.inside(old_check(after, p1, side)) != (side < 0))
-      ++old_leaks;
+    if (after.inside(old_check(after, p1, side)) != (side < 0)) ++old_leaks;
   }
-  EXPECT_GT(contacts, 2000); // the paths did meet the membrane, often
+  EXPECT_GT(contacts, 2000);  // the paths did meet the membrane, often
   EXPECT_EQ(pinned, 0);
   EXPECT_GT(old_leaks, 0);
 }

@@ -10,7 +10,6 @@
 
 using namespace biofsi::ctc;
 
-
 TEST(CtcSystem, CellAtRestKeepsItsFluidsApartAndItsShape) {
   CtcParameters p = small_straight_case();
   p.fluid.force_density = 0.0;

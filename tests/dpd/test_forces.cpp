@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "core/pair_random.hpp"
 #include "dpd/diagnostics.hpp"
 #include "dpd/initial_state.hpp"
-#include "core/pair_random.hpp"
 #include "dpd/simulation.hpp"
 
 using namespace biofsi::dpd;
@@ -22,8 +22,7 @@ Parameters two_type_parameters() {
 }
 
 // Every pair, minimum image, scalar formula; frozen particles get no force.
-std::vector<Vec3> brute_force(const Particles& p, const Box& box, const Parameters& par,
-                              long step) {
+std::vector<Vec3> brute_force(const Particles& p, const Box& box, const Parameters& par, long step) {
   std::vector<Vec3> f(p.size(), Vec3::Zero());
   const auto key = biofsi::core::step_key(par.seed, step);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -34,12 +33,10 @@ std::vector<Vec3> brute_force(const Particles& p, const Box& box, const Paramete
       const double r = rij.norm();
       if (r >= par.cutoff) continue;
       const double gamma = par.pairs.gamma(p.type[i], p.type[j]);
-      const PairCoefficients c{par.pairs.a(p.type[i], p.type[j]), gamma,
-                               std::sqrt(2 * gamma * par.kBT / par.dt)};
+      const PairCoefficients c{par.pairs.a(p.type[i], p.type[j]), gamma, std::sqrt(2 * gamma * par.kBT / par.dt)};
       const double rv = rij.dot(p.velocity(i) - p.velocity(j)) / r;
       const double xi = biofsi::core::pair_random(p.id[i], p.id[j], key);
-      f[i] += pair_force_magnitude(1 - r / par.cutoff, rv, xi, c,
-                                   WeightGeneral{0.5 * par.weight_exponent}) * rij / r;
+      f[i] += pair_force_magnitude(1 - r / par.cutoff, rv, xi, c, WeightGeneral{0.5 * par.weight_exponent}) * rij / r;
     }
   }
   return f;
@@ -60,7 +57,7 @@ TEST(DpdForces, OptimisedPathEqualsAllPairsLoop) {
     par.weight_exponent = s;
     const Box box(Vec3(5, 4, 6), {true, true, false});  // z bounded: no image along z
     Simulation sim(box, par, mixed_particles(box, 10));
-    sim.run(3);  // the list now has a skin in use and the particles were sorted
+    sim.run(3);              // the list now has a skin in use and the particles were sorted
     sim.modify_particles();  // forces at the current state with v~ = v:
     sim.compute_forces();
     const auto reference = brute_force(sim.particles(), box, par, sim.step_count());

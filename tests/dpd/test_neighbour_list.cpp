@@ -23,8 +23,7 @@ void expect_brute_force(const Box& box, double radius, int reach = 1) {
     std::set<std::uint32_t> expected;
     if (!p.frozen[i])
       for (std::size_t j = 0; j < p.size(); ++j)
-        if (j != i && box.minimum_image(p.position(i) - p.position(j)).squaredNorm() <
-                          radius * radius)
+        if (j != i && box.minimum_image(p.position(i) - p.position(j)).squaredNorm() < radius * radius)
           expected.insert(static_cast<std::uint32_t>(j));
     const std::uint32_t* nb = list.neighbours(i);
     const std::set<std::uint32_t> got(nb, nb + list.count(i));
@@ -50,9 +49,7 @@ TEST(DpdNeighbourList, EqualsBruteForceWithFinerCells) {
   expect_brute_force(Box(Vec3(2.7, 3.9, 2.6)), 1.3, 3);  // fewer cells than the stencil
 }
 
-TEST(DpdNeighbourList, EqualsBruteForceWithTwoCellsPerAxis) {
-  expect_brute_force(Box(Vec3(2.7, 3.9, 2.6)), 1.3);
-}
+TEST(DpdNeighbourList, EqualsBruteForceWithTwoCellsPerAxis) { expect_brute_force(Box(Vec3(2.7, 3.9, 2.6)), 1.3); }
 
 TEST(DpdNeighbourList, GrowsPastItsInitialCapacity) {
   expect_brute_force(Box(Vec3(6, 6, 6)), 2.9);  // ~300 neighbours each

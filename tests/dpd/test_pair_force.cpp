@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "dpd/pair_force.hpp"
 #include "core/pair_random.hpp"
+#include "dpd/pair_force.hpp"
 #include "dpd/simulation.hpp"
 
 using namespace biofsi::dpd;
@@ -13,8 +13,8 @@ using namespace biofsi::dpd;
 namespace {
 
 // F_ij . r_hat for eq. 78-81 with w_D = (1 - r/rc)^s, w_R = sqrt(w_D).
-double reference_force(double r, double rv, double xi, double a, double gamma, double kBT,
-                       double dt, double s, double rc) {
+double reference_force(double r, double rv, double xi, double a, double gamma, double kBT, double dt, double s,
+                       double rc) {
   if (r >= rc) return 0.0;
   const double wd = std::pow(1.0 - r / rc, s);
   return a * (1.0 - r / rc) - gamma * wd * rv + std::sqrt(2.0 * gamma * kBT) * std::sqrt(wd) * xi / std::sqrt(dt);
@@ -54,8 +54,7 @@ TEST(DpdPairForce, KernelGivesTheFormulaForOnePairAcrossThePeriodicBoundary) {
     const double r = rij.norm();
     const double rv = rij.dot(two.velocity(0) - two.velocity(1)) / r;
     const double xi = biofsi::core::pair_random(0, 1, biofsi::core::step_key(p.seed, 0));
-    const Vec3 expected =
-        reference_force(r, rv, xi, 25, 4.5, 1, p.dt, s, p.cutoff) * rij / r;
+    const Vec3 expected = reference_force(r, rv, xi, 25, 4.5, 1, p.dt, s, p.cutoff) * rij / r;
     const auto index = sim.particles().index_by_id();  // the Simulation may reorder
     EXPECT_NEAR((sim.particles().force(index[0]) - expected).norm(), 0.0, 1e-12) << "s = " << s;
     EXPECT_NEAR((sim.particles().force(index[1]) + expected).norm(), 0.0, 1e-12) << "s = " << s;

@@ -17,7 +17,7 @@ namespace {
 Particles run_with_threads(int threads) {
   omp_set_num_threads(threads);
   Parameters par;
-  par.sort_every = 2;  // exercise the reordering too
+  par.sort_every = 2;                                    // exercise the reordering too
   const Box box(Vec3(16, 16, 22), {true, true, false});  // 16896 >= kParallelThreshold
   Particles start = random_fluid(box, 3.0, 1.0, 1.0, 3);
   EXPECT_TRUE(use_threads(start.size()));

@@ -20,8 +20,7 @@ struct Row {
 
 // Relative rounding of a printed number with `digits` significant digits.
 double printed_tolerance(double value, int digits) {
-  return 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(value))) - digits + 1) /
-         std::abs(value);
+  return 0.5 * std::pow(10.0, std::floor(std::log10(std::abs(value))) - digits + 1) / std::abs(value);
 }
 
 const Row kTable61[] = {

@@ -23,8 +23,8 @@ TEST(DpdWalls, PlanarAndTubeSignedDistances) {
   EXPECT_NEAR(tube.signed_distance(Vec3(-2, 6, 7)), 3.0, 1e-15);
   EXPECT_NEAR((tube.outward_normal(Vec3(1, 4, 4)) - Vec3(0, 1, 1) / std::sqrt(2.0)).norm(), 0, 1e-15);
   // The default (finite-difference) normal agrees with the analytic one.
-  EXPECT_NEAR((tube.WallGeometry::outward_normal(Vec3(1, 4.2, 3.7)) -
-               tube.outward_normal(Vec3(1, 4.2, 3.7))).norm(), 0, 1e-8);
+  EXPECT_NEAR((tube.WallGeometry::outward_normal(Vec3(1, 4.2, 3.7)) - tube.outward_normal(Vec3(1, 4.2, 3.7))).norm(), 0,
+              1e-8);
   EXPECT_THROW(StraightTube(3, Vec3::Zero(), 1.0), std::invalid_argument);
   EXPECT_THROW(PlanarWalls(1, 2.0, 2.0), std::invalid_argument);
 }

@@ -29,8 +29,7 @@ struct ReferenceFluid {
 
   long cell(int x, int y, int z) const { return (long(z) * ny + y) * nx + x; }
 
-  double tau_of(const double* fi, double rho, const Eigen::Vector3d& u,
-                const Eigen::Vector3d& F) const {
+  double tau_of(const double* fi, double rho, const Eigen::Vector3d& u, const Eigen::Vector3d& F) const {
     if (viscosity == lbm::Viscosity::newtonian) return p.tau;
     Eigen::Matrix3d Pi = Eigen::Matrix3d::Zero();
     for (int i = 0; i < Q; ++i) {
@@ -81,8 +80,8 @@ struct ReferenceFluid {
       const double s_q = p.mrt_magic ? lattice::MrtRates::magic_s_q(tau) : p.mrt.s_q;
       const double s_m = p.mrt_magic ? s_q : p.mrt.s_m;
       Eigen::Matrix<double, Q, 1> s;
-      s << 1, p.mrt.s_e, p.mrt.s_eps, 1, s_q, 1, s_q, 1, s_q, s_nu, p.mrt.s_pi, s_nu, p.mrt.s_pi,
-          s_nu, s_nu, s_nu, s_m, s_m, s_m;
+      s << 1, p.mrt.s_e, p.mrt.s_eps, 1, s_q, 1, s_q, 1, s_q, s_nu, p.mrt.s_pi, s_nu, p.mrt.s_pi, s_nu, s_nu, s_nu, s_m,
+          s_m, s_m;
       const auto S = s.asDiagonal();
       const Eigen::Matrix<double, Q, Q> I = Eigen::Matrix<double, Q, Q>::Identity();
       const Eigen::Matrix<double, Q, 1> m = M * fv, meq = M * feq, src = M * fbar;
@@ -118,4 +117,4 @@ struct ReferenceFluid {
   }
 };
 
-}  // namespace biofsi::testing
+}  // namespace biofsi::reference

@@ -39,8 +39,7 @@ TEST(MovingWall, CouetteProfileIsLinearThroughTheHalfwayWalls) {
     run(fluid, 6000);
     // Exact up to eq. 28 using rho_w = 1 while the start-up transient leaves
     // the mean density off by ~1e-6 (measured 7e-7 for MRT): tolerance 1e-6 U.
-    for (int z = 0; z < nz; ++z)
-      EXPECT_NEAR(fluid.moments(0, 0, z).u[0], U * (z + 0.5) / nz, 1e-6 * U) << z;
+    for (int z = 0; z < nz; ++z) EXPECT_NEAR(fluid.moments(0, 0, z).u[0], U * (z + 0.5) / nz, 1e-6 * U) << z;
   }
 }
 
@@ -53,8 +52,7 @@ TEST(Neem, CouetteProfileIsLinearThroughTheWallNodes) {
   flow::Fluid fluid(setup);
   fluid.initialize_uniform(1.0, {0, 0, 0});
   run(fluid, 8000);
-  for (int z = 0; z < nz; ++z)
-    EXPECT_NEAR(fluid.moments(0, 0, z).u[0], U * z / (nz - 1), 1e-6 * U) << z;
+  for (int z = 0; z < nz; ++z) EXPECT_NEAR(fluid.moments(0, 0, z).u[0], U * z / (nz - 1), 1e-6 * U) << z;
 }
 
 TEST(Symmetry, HalfChannelWithASymmetryTopEqualsTheFullChannel) {
@@ -75,15 +73,14 @@ TEST(Symmetry, HalfChannelWithASymmetryTopEqualsTheFullChannel) {
     full.step();
     half.step();
   }
-  for (int z = 0; z < H; ++z)
-    EXPECT_NEAR(half.moments(1, 1, z).u[0], full.moments(1, 1, z).u[0], 1e-15) << z;
+  for (int z = 0; z < H; ++z) EXPECT_NEAR(half.moments(1, 1, z).u[0], full.moments(1, 1, z).u[0], 1e-15) << z;
 }
 
 TEST(ZouHe, UniformInflowWithEveryOutflowStaysUniform) {
   // A velocity inlet at xmin and an outflow at xmax, periodic y and z: the
   // exact solution is the uniform inflow velocity everywhere.
-  for (Type outflow : {Type::outflow_neumann, Type::outflow_extrapolation,
-                       Type::outflow_convective, Type::zou_he_pressure}) {
+  for (Type outflow :
+       {Type::outflow_neumann, Type::outflow_extrapolation, Type::outflow_convective, Type::zou_he_pressure}) {
     flow::FluidSetup s;
     s.extent = {16, 2, 2};
     s.faces[0].type = Type::zou_he_velocity;

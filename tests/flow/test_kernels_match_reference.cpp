@@ -8,10 +8,10 @@
 #include "reference_kernel.hpp"
 
 using namespace biofsi;
+using lattice::Q;
 using lbm::Collision;
 using lbm::Forcing;
 using lbm::Viscosity;
-using lattice::Q;
 
 namespace {
 
@@ -24,8 +24,8 @@ struct Case {
 };
 
 std::string name(const Case& k) {
-  return lbm::to_string(k.collision) + "_" + lbm::to_string(k.forcing) + "_" +
-         lbm::to_string(k.viscosity) + (k.walls ? "_walls" : "_periodic") + (k.magic ? "_magic" : "");
+  return lbm::to_string(k.collision) + "_" + lbm::to_string(k.forcing) + "_" + lbm::to_string(k.viscosity) +
+         (k.walls ? "_walls" : "_periodic") + (k.magic ? "_magic" : "");
 }
 
 double max_difference_after(const Case& k, int steps) {
@@ -44,15 +44,21 @@ double max_difference_after(const Case& k, int steps) {
     setup.faces[5].type = boundary::Type::bounce_back;
   }
   flow::Fluid fluid(setup);
-  reference::ReferenceFluid ref{nx, ny, nz, k.walls, k.collision, k.forcing, k.viscosity,
-                              setup.params, std::vector<double>(nx * ny * nz * Q),
-                              std::vector<double>(nx * ny * nz * 3)};
+  reference::ReferenceFluid ref{nx,
+                                ny,
+                                nz,
+                                k.walls,
+                                k.collision,
+                                k.forcing,
+                                k.viscosity,
+                                setup.params,
+                                std::vector<double>(nx * ny * nz * Q),
+                                std::vector<double>(nx * ny * nz * 3)};
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x) {
         const double rho = 1 + 0.01 * std::sin(x + 2.0 * y);
-        const lattice::Vec3 u{0.02 * std::cos(0.7 * y + z), 0.01 * std::sin(0.4 * x),
-                              0.015 * std::cos(x + z)};
+        const lattice::Vec3 u{0.02 * std::cos(0.7 * y + z), 0.01 * std::sin(0.4 * x), 0.015 * std::cos(x + z)};
         auto f = lattice::equilibrium(rho, u);
         for (int i = 0; i < Q; ++i) f[i] *= 1 + 1e-3 * std::sin(3.0 * i + x - y + 2 * z);
         fluid.set_populations(x, y, z, f);
@@ -61,8 +67,7 @@ double max_difference_after(const Case& k, int steps) {
         const double F[3] = {1e-5 * std::sin(x), 2e-5 * std::cos(y + z), -1e-5};
         for (int a = 0; a < 3; ++a) {
           ref.force[3 * n + a] = F[a];
-          if (k.forcing == Forcing::field)
-            fluid.force_field(a)[std::size_t(fluid.storage().index(x, y, z))] = F[a];
+          if (k.forcing == Forcing::field) fluid.force_field(a)[std::size_t(fluid.storage().index(x, y, z))] = F[a];
         }
       }
   double worst = 0;
@@ -73,8 +78,7 @@ double max_difference_after(const Case& k, int steps) {
       for (int y = 0; y < ny; ++y)
         for (int x = 0; x < nx; ++x) {
           const auto f = fluid.populations(x, y, z);
-          for (int i = 0; i < Q; ++i)
-            worst = std::max(worst, std::abs(f[i] - ref.f[ref.cell(x, y, z) * Q + i]));
+          for (int i = 0; i < Q; ++i) worst = std::max(worst, std::abs(f[i] - ref.f[ref.cell(x, y, z) * Q + i]));
         }
   }
   return worst;

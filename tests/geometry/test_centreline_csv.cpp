@@ -14,8 +14,7 @@ using namespace biofsi::geometry;
 
 namespace {
 
-std::vector<std::vector<double>> read_rows(const std::string& path, std::string& comment,
-                                           std::string& header) {
+std::vector<std::vector<double>> read_rows(const std::string& path, std::string& comment, std::string& header) {
   std::ifstream in(path);
   std::getline(in, comment);
   std::getline(in, header);
@@ -34,8 +33,7 @@ std::vector<std::vector<double>> read_rows(const std::string& path, std::string&
 TEST(CentrelineCsv, RowsAreTheCentrelineSamples) {
   const auto dir = std::filesystem::temp_directory_path() / "biofsi_vessel_centreline";
   std::filesystem::create_directories(dir);
-  for (const auto& [name, vessel] :
-       {std::pair{"curved", curved_vessel()}, std::pair{"straight", straight_vessel()}}) {
+  for (const auto& [name, vessel] : {std::pair{"curved", curved_vessel()}, std::pair{"straight", straight_vessel()}}) {
     const std::string path = (dir / (std::string(name) + ".csv")).string();
     const double spacing = 0.5;
     write_centreline_csv(vessel, path, spacing);
@@ -43,8 +41,7 @@ TEST(CentrelineCsv, RowsAreTheCentrelineSamples) {
     const auto rows = read_rows(path, comment, header);
     EXPECT_EQ(comment.rfind("# source:", 0), 0u);
     EXPECT_EQ(header, "s,x,y,z,tx,ty,tz,nx,ny,nz,curvature,radius");
-    ASSERT_EQ(rows.size(),
-              static_cast<std::size_t>(std::ceil(vessel.centreline_length() / spacing)) + 1);
+    ASSERT_EQ(rows.size(), static_cast<std::size_t>(std::ceil(vessel.centreline_length() / spacing)) + 1);
     for (const auto& r : rows) {
       ASSERT_EQ(r.size(), 12u);
       const Vec3 p = vessel.centreline().point(r[0]);
@@ -57,6 +54,5 @@ TEST(CentrelineCsv, RowsAreTheCentrelineSamples) {
     }
     EXPECT_NEAR(rows.back()[0], vessel.centreline_length(), 1e-9);
   }
-  EXPECT_THROW(write_centreline_csv(curved_vessel(), (dir / "x.csv").string(), 0.0),
-               std::invalid_argument);
+  EXPECT_THROW(write_centreline_csv(curved_vessel(), (dir / "x.csv").string(), 0.0), std::invalid_argument);
 }

@@ -18,8 +18,7 @@ const VesselLayout thesis{};  // D = 14, R1 = 28, R2 = 42, theta = pi/2, L_s = 3
 Vec3 random_in_box(std::mt19937& rng, const Eigen::AlignedBox3d& box, double margin) {
   Vec3 x;
   for (int a = 0; a < 3; ++a)
-    x[a] = std::uniform_real_distribution<double>(box.min()[a] - margin,
-                                                  box.max()[a] + margin)(rng);
+    x[a] = std::uniform_real_distribution<double>(box.min()[a] - margin, box.max()[a] + margin)(rng);
   return x;
 }
 
@@ -100,8 +99,7 @@ TEST(Vessel, TangentAndPositionAreContinuousAtTheJoints) {
       EXPECT_LT((right - c.tangent(s)).norm(), 1e-5);
     }
     EXPECT_NEAR((c.tangent(0.0) - Vec3::UnitY()).norm(), 0.0, 1e-15);
-    EXPECT_NEAR((c.tangent(std::nextafter(c.length(), 0.0)) - Vec3::UnitY()).norm(), 0.0,
-                1e-12);
+    EXPECT_NEAR((c.tangent(std::nextafter(c.length(), 0.0)) - Vec3::UnitY()).norm(), 0.0, 1e-12);
   }
 }
 
@@ -165,8 +163,7 @@ TEST(Vessel, OutwardNormalIsTheUnitGradientOfTheDistance) {
       if (phi < -6.5 || phi > 2.0) continue;  // away from the centreline, where phi has a kink
       Vec3 grad;
       for (int a = 0; a < 3; ++a)
-        grad[a] = (v.signed_distance(x + h * Vec3::Unit(a)) -
-                   v.signed_distance(x - h * Vec3::Unit(a))) / (2.0 * h);
+        grad[a] = (v.signed_distance(x + h * Vec3::Unit(a)) - v.signed_distance(x - h * Vec3::Unit(a))) / (2.0 * h);
       EXPECT_NEAR(grad.norm(), 1.0, 1e-6);  // eikonal: a true distance function
       EXPECT_LT((grad - v.outward_normal(x)).norm(), 1e-6);
       ++tested;

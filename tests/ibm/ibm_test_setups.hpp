@@ -25,8 +25,8 @@ inline flow::Fluid small_fluid(lbm::Extent e, bool y_periodic = true, bool z_per
 }
 
 // n random points inside [lo, hi] per axis with random volumes and forces.
-inline LagrangianPoints random_points(int n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
-                                      unsigned seed, double h = 1.0) {
+inline LagrangianPoints random_points(int n, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, unsigned seed,
+                                      double h = 1.0) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Eigen::Matrix3Xd X(3, n);

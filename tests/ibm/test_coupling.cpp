@@ -17,7 +17,8 @@ Eigen::Vector3d total_unforced_momentum(const flow::Fluid& fluid) {
   const auto& e = fluid.extent();
   for (int z = 0; z < e.nz; ++z)
     for (int y = 0; y < e.ny; ++y)
-      for (int x = 0; x < e.nx; ++x) p += Eigen::Map<const Eigen::Vector3d>(lattice::momentum(fluid.populations(x, y, z)).data());
+      for (int x = 0; x < e.nx; ++x)
+        p += Eigen::Map<const Eigen::Vector3d>(lattice::momentum(fluid.populations(x, y, z)).data());
   return p;
 }
 

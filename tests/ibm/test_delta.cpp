@@ -2,11 +2,11 @@
 // built from (Peskin 2002, sec. 6) and an independent quadrature.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
-#include <algorithm>
-#include <vector>
 #include <stdexcept>
+#include <vector>
 
 #include <gsl/gsl_integration.h>
 
@@ -85,8 +85,7 @@ TEST(Phi4, SumOfSquaresIsConstantAndEqualsTheQuadrature) {
   const double quadrature = integral_of_phi_squared();
   EXPECT_NEAR(quadrature, 3.0 / 8.0, 1e-12);
   for (double X : random_shifts(200))
-    EXPECT_NEAR(lattice_sum(X, 2, [](double r) { return phi4(r) * phi4(r); }), quadrature, 1e-13)
-        << X;
+    EXPECT_NEAR(lattice_sum(X, 2, [](double r) { return phi4(r) * phi4(r); }), quadrature, 1e-13) << X;
 }
 
 // h = m dx with integer m: each residue class of the nodes modulo m is a unit
@@ -111,8 +110,7 @@ TEST(DeltaKernel, HalfIntegerWidthIsExactOtherWidthsRipple) {
     const DeltaKernel k(h);
     double worst = 0;
     for (double X : random_shifts(400))
-      worst = std::max(worst,
-                       std::abs(lattice_sum(X, 2 * h, [&](double d) { return k.weight(d); }) - 1));
+      worst = std::max(worst, std::abs(lattice_sum(X, 2 * h, [&](double d) { return k.weight(d); }) - 1));
     return worst;
   };
   EXPECT_LT(worst_deviation(1.5), 1e-14);

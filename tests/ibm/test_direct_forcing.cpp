@@ -102,6 +102,5 @@ TEST(TaoLambda, OneForcingEnforcesNoSlipMuchBetterWithLambda) {
   const double plain = no_slip_residual(false), corrected = no_slip_residual(true);
   EXPECT_NEAR(plain, 5.0 / 8.0, 0.1);
   EXPECT_LT(corrected, 0.1 * plain);
-  std::printf("no-slip residual after one forcing: %.4f without lambda, %.4f with\n", plain,
-              corrected);
+  std::printf("no-slip residual after one forcing: %.4f without lambda, %.4f with\n", plain, corrected);
 }

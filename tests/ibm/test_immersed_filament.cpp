@@ -38,8 +38,7 @@ struct CoupledCilium {
     coupling.set_background_force({force_x, 0, 0});
   }
   void steps(int n) {
-    for (int k = 0; k < n; ++k)
-      coupling.step([&](std::size_t, ibm::LagrangianPoints& pts) { body.update(pts); });
+    for (int k = 0; k < n; ++k) coupling.step([&](std::size_t, ibm::LagrangianPoints& pts) { body.update(pts); });
   }
   // RMS |U(X) - U_filament| / RMS |U*(X)| over the points after the last spread.
   double no_slip_residual() {

@@ -50,8 +50,7 @@ TEST(RigidTranslation, PlacesTheShapeAndGivesEveryPointTheVelocity) {
   const ibm::RigidTranslation rigid(s, {10, 10, 10});
   rigid.place(s, {11.5, 9, 10.25}, {0.01, 0, -0.02});
   EXPECT_NEAR((s.position - (shape.colwise() + Eigen::Vector3d(1.5, -1, 0.25))).norm(), 0, 1e-13);
-  for (Eigen::Index k = 0; k < s.size(); ++k)
-    ASSERT_EQ(s.velocity.col(k), Eigen::Vector3d(0.01, 0, -0.02));
+  for (Eigen::Index k = 0; k < s.size(); ++k) ASSERT_EQ(s.velocity.col(k), Eigen::Vector3d(0.01, 0, -0.02));
 }
 
 TEST(OscillatingTranslation, DisplacementVelocityAccelerationAreDerivatives) {

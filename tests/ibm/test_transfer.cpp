@@ -32,8 +32,7 @@ double weight_sum(const Support& s, Eigen::Index p) {
 
 // Three padded fields: interior cells from f(x, y, z, axis), ghosts NaN so
 // that any read of a ghost shows up in the result.
-std::array<std::vector<double>, 3> field(const flow::Fluid& fluid,
-                                         const std::function<double(int, int, int, int)>& f) {
+std::array<std::vector<double>, 3> field(const flow::Fluid& fluid, const std::function<double(int, int, int, int)>& f) {
   const auto& st = fluid.storage();
   const auto& e = fluid.extent();
   std::array<std::vector<double>, 3> u;
@@ -46,9 +45,7 @@ std::array<std::vector<double>, 3> field(const flow::Fluid& fluid,
   return u;
 }
 
-FieldView view(const std::array<std::vector<double>, 3>& u) {
-  return {u[0].data(), u[1].data(), u[2].data()};
-}
+FieldView view(const std::array<std::vector<double>, 3>& u) { return {u[0].data(), u[1].data(), u[2].data()}; }
 
 }  // namespace
 
@@ -102,8 +99,7 @@ TEST(Transfer, SpreadingIsTheExactAdjointOfInterpolation) {
     auto f = field(fluid, [](int, int, int, int) { return 0.0; });
     ibm::spread(s, pts.force, pts.volume, FieldRef{f[0].data(), f[1].data(), f[2].data()});
     double lagrangian = 0, eulerian = 0, scale = 0;
-    for (Eigen::Index p = 0; p < pts.size(); ++p)
-      lagrangian += U.col(p).dot(pts.force.col(p)) * pts.volume[p];
+    for (Eigen::Index p = 0; p < pts.size(); ++p) lagrangian += U.col(p).dot(pts.force.col(p)) * pts.volume[p];
     const auto& e = fluid.extent();
     for (int a = 0; a < 3; ++a)
       for (int z = 0; z < e.nz; ++z)
@@ -125,9 +121,8 @@ TEST(Transfer, InterpolationOfALinearFieldIsExact) {
   const auto fluid = ibm::testing::small_fluid({14, 14, 14}, false);
   const Eigen::Matrix3d B = (Eigen::Matrix3d() << 0.3, -0.1, 0.2, 0.05, 0.7, -0.4, 0.1, 0.2, -0.3).finished();
   const Eigen::Vector3d c(0.5, -1.0, 2.0);
-  const auto u = field(fluid, [&](int x, int y, int z, int a) {
-    return c[a] + B.row(a).dot(Eigen::Vector3d(x, y, z));
-  });
+  const auto u =
+      field(fluid, [&](int x, int y, int z, int a) { return c[a] + B.row(a).dot(Eigen::Vector3d(x, y, z)); });
   // Away from the walls (2 cells): the full support is inside.
   const auto pts = ibm::testing::random_points(50, {2, 2, 2}, {11, 11, 11}, 5);
   const Support s = support_of(fluid, pts.position);

@@ -25,15 +25,16 @@ TEST(RunDirectory, CreatesSceneFolderWithTimestampIdResolvedSceneAndRunJson) {
   // scene.ini is the resolved scene and loads back to the same values.
   const Scene back = Scene::load(testing::channel_schema(), run.path("scene.ini"));
   const SceneSchema schema = testing::channel_schema();
-  for (const auto& spec : schema.keys())
-    EXPECT_EQ(back.value_text(spec.key), scene.value_text(spec.key)) << spec.key;
+  for (const auto& spec : schema.keys()) EXPECT_EQ(back.value_text(spec.key), scene.value_text(spec.key)) << spec.key;
   const std::string json = testing::read_text(run.path("run.json"));
-  const std::vector<std::string> fields = {"\"git_revision\": \"abc1234\"", "\"build_type\": \"Release\"",
-                                           "\"threads\": 3",  "\"status\": \"running\"",
-                                           "\"host\": \"",   "\"start_time\": \"",
+  const std::vector<std::string> fields = {"\"git_revision\": \"abc1234\"",
+                                           "\"build_type\": \"Release\"",
+                                           "\"threads\": 3",
+                                           "\"status\": \"running\"",
+                                           "\"host\": \"",
+                                           "\"start_time\": \"",
                                            "\"scene\": \"channel\""};
-  for (const auto& field : fields)
-    EXPECT_NE(json.find(field), std::string::npos) << field << " in\n" << json;
+  for (const auto& field : fields) EXPECT_NE(json.find(field), std::string::npos) << field << " in\n" << json;
   run.close(RunOutcome::finished);
   const std::string closed = testing::read_text(run.path("run.json"));
   EXPECT_NE(closed.find("\"status\": \"finished\""), std::string::npos) << closed;

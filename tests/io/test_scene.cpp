@@ -95,7 +95,8 @@ TEST(SceneErrors, CallerCrossChecksUseTheSameFormat) {
   };
   EXPECT_EQ(message("domain.nx"), "scene " + good.string() + ": key 'domain.nx' = '40' must divide domain.nx = 40");
   EXPECT_EQ(message("output.every"), "--set output.every=7: key 'output.every' = '7' must divide domain.nx = 40");
-  EXPECT_EQ(message("domain.nz"), "scene " + good.string() + ": key 'domain.nz' = '32' (default) must divide domain.nx = 40");
+  EXPECT_EQ(message("domain.nz"),
+            "scene " + good.string() + ": key 'domain.nz' = '32' (default) must divide domain.nx = 40");
 }
 
 TEST(SceneSchema, SuggestsTheNearestKeyOrNone) {
@@ -111,11 +112,11 @@ TEST(SceneSchema, SuggestsTheNearestKeyOrNone) {
 TEST(SceneSchema, DeclarationMistakesAreLogicErrors) {
   SceneSchema s;
   s.real("a.x", 1.0, "", "");
-  EXPECT_THROW(s.real("a.x", 1.0, "", ""), std::logic_error);                          // twice
-  EXPECT_THROW(s.integer("a..y", 1, "", ""), std::logic_error);                        // malformed name
-  EXPECT_THROW(s.real("a.z", 0.5, "", "", Range::greater_than(0.5)), std::logic_error); // default out of range
-  EXPECT_THROW(s.choice("a.c", "x", {"y", "z"}, ""), std::logic_error);                // default not a choice
-  EXPECT_THROW(s.choice("a.d", std::nullopt, {}, ""), std::logic_error);               // no choices
+  EXPECT_THROW(s.real("a.x", 1.0, "", ""), std::logic_error);                            // twice
+  EXPECT_THROW(s.integer("a..y", 1, "", ""), std::logic_error);                          // malformed name
+  EXPECT_THROW(s.real("a.z", 0.5, "", "", Range::greater_than(0.5)), std::logic_error);  // default out of range
+  EXPECT_THROW(s.choice("a.c", "x", {"y", "z"}, ""), std::logic_error);                  // default not a choice
+  EXPECT_THROW(s.choice("a.d", std::nullopt, {}, ""), std::logic_error);                 // no choices
 }
 
 TEST(SceneSchema, RangeDescriptionsAndBounds) {

@@ -36,7 +36,7 @@ inline std::filesystem::path source_dir() { return std::filesystem::path(__FILE_
 
 // A fresh folder under the system temp folder, removed with everything in it.
 class TempDir {
- public:
+public:
   TempDir() {
     std::string pattern = (std::filesystem::temp_directory_path() / "biofsi-io-XXXXXX").string();
     if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
@@ -51,7 +51,7 @@ class TempDir {
   const std::filesystem::path& path() const { return path_; }
   std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
- private:
+private:
   std::filesystem::path path_;
 };
 

@@ -67,8 +67,12 @@ ParsedVtk parse_vtk(const fs::path& file) {
   const std::regex array_tag(R"(<DataArray [^>]*>)");
   for (auto it = std::sregex_iterator(p.xml.begin(), p.xml.end(), array_tag); it != std::sregex_iterator(); ++it) {
     const std::string tag = it->str();
-    ParsedArray a{tag, attribute(tag, "type"), attribute(tag, "Name"), attribute(tag, "format"),
-                  std::stoi(attribute(tag, "NumberOfComponents")), {}};
+    ParsedArray a{tag,
+                  attribute(tag, "type"),
+                  attribute(tag, "Name"),
+                  attribute(tag, "format"),
+                  std::stoi(attribute(tag, "NumberOfComponents")),
+                  {}};
     const std::size_t size = a.type == "Float32" ? 4 : 8;
     if (a.format == "appended") {
       const std::size_t at = data_start + std::stoull(attribute(tag, "offset"));

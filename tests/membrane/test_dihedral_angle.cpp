@@ -70,4 +70,3 @@ TEST(DihedralAngle, GradientMatchesCentralDifferences) {
     EXPECT_LT(sum.norm(), 1e-12);
   }
 }
-

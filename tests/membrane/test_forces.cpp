@@ -26,9 +26,7 @@ namespace {
 
 enum class Shape { sphere, red_cell };
 
-TriangleMesh reference_mesh(Shape shape) {
-  return shape == Shape::sphere ? icosphere(2, 4.5) : red_cell_mesh(2);
-}
+TriangleMesh reference_mesh(Shape shape) { return shape == Shape::sphere ? icosphere(2, 4.5) : red_cell_mesh(2); }
 
 // The terms with the Table 6.1 constants (and mu0 of F10); each is tested on its own.
 // With prestressed: also bending with one theta0 for all pairs (F10's form), whose reference
@@ -41,8 +39,7 @@ std::vector<std::unique_ptr<EnergyTerm>> every_term(const TriangleMesh& mesh, bo
   given_p.persistence_length = 0.01;  // one p for all springs (F10's uniform choice)
   terms.push_back(std::make_unique<WlcPowSprings>(mesh, given_p));
   terms.push_back(std::make_unique<DihedralBending>(mesh, p.bending_stiffness));
-  if (prestressed)
-    terms.push_back(std::make_unique<DihedralBending>(mesh, p.bending_stiffness, 0.1));
+  if (prestressed) terms.push_back(std::make_unique<DihedralBending>(mesh, p.bending_stiffness, 0.1));
   terms.push_back(std::make_unique<GlobalAreaConstraint>(mesh, p.global_area_modulus));
   terms.push_back(std::make_unique<LocalAreaConstraint>(mesh, p.local_area_modulus));
   terms.push_back(std::make_unique<VolumeConstraint>(mesh, p.volume_modulus));
@@ -66,8 +63,8 @@ TEST_P(EveryTerm, ForceIsMinusTheGradientOfTheEnergy) {
     const Eigen::Matrix3Xd x = perturbed(mesh.vertices(), 0.1 * l0, seed);
     for (const auto& term : every_term(mesh)) {
       const Eigen::Matrix3Xd analytic = forces_of(*term, x);
-      const Eigen::Matrix3Xd numeric = finite_difference_forces(
-          [&](const Eigen::Matrix3Xd& y) { return term->energy(y); }, x, 1e-5 * l0);
+      const Eigen::Matrix3Xd numeric =
+          finite_difference_forces([&](const Eigen::Matrix3Xd& y) { return term->energy(y); }, x, 1e-5 * l0);
       const double error = (analytic - numeric).norm() / analytic.norm();
       EXPECT_LT(error, 1e-6) << term->name() << " seed " << seed;
       EXPECT_GT(analytic.norm(), 0.0) << term->name();

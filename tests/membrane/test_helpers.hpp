@@ -19,8 +19,7 @@ inline Eigen::Matrix3Xd perturbed(const Eigen::Matrix3Xd& x, double amplitude, u
 
 // -dE/dx by central differences with step h (one column per vertex).
 template <class Energy>
-Eigen::Matrix3Xd finite_difference_forces(const Energy& energy, const Eigen::Matrix3Xd& x,
-                                          double h) {
+Eigen::Matrix3Xd finite_difference_forces(const Energy& energy, const Eigen::Matrix3Xd& x, double h) {
   Eigen::Matrix3Xd forces(3, x.cols()), y = x;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double saved = y.data()[i];

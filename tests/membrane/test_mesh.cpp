@@ -60,8 +60,7 @@ TEST(Icosphere, AreaAndVolumeConvergeAtSecondOrder) {
   for (int level = 2; level <= 5; ++level) {
     const TriangleMesh mesh = icosphere(level, R);
     const double area_error = 4.0 * std::numbers::pi * R * R - surface_area(mesh.vertices(), mesh);
-    const double volume_error =
-        4.0 / 3.0 * std::numbers::pi * R * R * R - enclosed_volume(mesh.vertices(), mesh);
+    const double volume_error = 4.0 / 3.0 * std::numbers::pi * R * R * R - enclosed_volume(mesh.vertices(), mesh);
     EXPECT_GT(area_error, 0.0);  // inscribed polyhedron
     EXPECT_GT(volume_error, 0.0);
     if (level > 2) {
@@ -71,8 +70,7 @@ TEST(Icosphere, AreaAndVolumeConvergeAtSecondOrder) {
     previous_area = area_error, previous_volume = volume_error;
   }
   const TriangleMesh fine = icosphere(5, R);
-  EXPECT_NEAR(enclosed_volume(fine.vertices(), fine) / (4.0 / 3.0 * std::numbers::pi * R * R * R),
-              1.0, 2e-3);
+  EXPECT_NEAR(enclosed_volume(fine.vertices(), fine) / (4.0 / 3.0 * std::numbers::pi * R * R * R), 1.0, 2e-3);
 }
 
 TEST(TriangleMesh, VolumeDoesNotDependOnTheOrigin) {
@@ -120,10 +118,11 @@ TEST(RedCell, AreaAndVolumeMatchTheEvansFungSurface) {
     return s.diameter * (-std::sin(b) * g(u) + std::cos(b) * dg(u) * std::sin(b) * std::cos(b) / 2.0);
   };
   using boost::math::quadrature::gauss_kronrod;
-  const double area = 2.0 * gauss_kronrod<double, 61>::integrate(
-      [&](double b) { return 2.0 * pi * rho(b) * std::hypot(drho(b), dz(b)); }, 0.0, pi / 2, 10, 1e-12);
+  const double area =
+      2.0 * gauss_kronrod<double, 61>::integrate(
+                [&](double b) { return 2.0 * pi * rho(b) * std::hypot(drho(b), dz(b)); }, 0.0, pi / 2, 10, 1e-12);
   const double volume = 2.0 * gauss_kronrod<double, 61>::integrate(
-      [&](double b) { return -pi * rho(b) * rho(b) * dz(b); }, 0.0, pi / 2, 10, 1e-12);
+                                  [&](double b) { return -pi * rho(b) * rho(b) * dz(b); }, 0.0, pi / 2, 10, 1e-12);
   EXPECT_NEAR(area, 135.0, 2.0);  // the published ~135 um^2 and ~94 um^3
   EXPECT_NEAR(volume, 94.0, 2.0);
   const TriangleMesh mesh = red_cell_mesh(5, s);

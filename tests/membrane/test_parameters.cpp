@@ -15,13 +15,12 @@ TEST(MembraneParameters, BendingStiffnessFromHelfrichModulus) {
 }
 
 TEST(MembraneParameters, RejectsOutOfRangeValues) {
-  for (auto bad : {+[](MembraneParameters& p) { p.bending_stiffness = -1; },
-                   +[](MembraneParameters& p) { p.global_area_modulus = NAN; },
-                   +[](MembraneParameters& p) { p.wlc.x0 = 0.0; },
-                   +[](MembraneParameters& p) { p.wlc.exponent_m = 1.0; },
-                   +[](MembraneParameters& p) { p.wlc.kBT = 0.0; },
-                   +[](MembraneParameters& p) { p.wlc.shear_modulus = -5.0; },
-                   +[](MembraneParameters& p) { p.spontaneous_angle = 4.0; }}) {
+  for (auto bad :
+       {+[](MembraneParameters& p) { p.bending_stiffness = -1; },
+        +[](MembraneParameters& p) { p.global_area_modulus = NAN; }, +[](MembraneParameters& p) { p.wlc.x0 = 0.0; },
+        +[](MembraneParameters& p) { p.wlc.exponent_m = 1.0; }, +[](MembraneParameters& p) { p.wlc.kBT = 0.0; },
+        +[](MembraneParameters& p) { p.wlc.shear_modulus = -5.0; },
+        +[](MembraneParameters& p) { p.spontaneous_angle = 4.0; }}) {
     MembraneParameters p;
     bad(p);
     EXPECT_THROW(p.validate(), std::invalid_argument);

@@ -38,8 +38,7 @@ TriangleMesh hexagonal_patch(int rings, double l0) {
   for (const auto& [ij, v] : index) {
     const auto [i, j] = ij;
     if (inside(i + 1, j) && inside(i, j + 1)) triangles.push_back({v, index[{i + 1, j}], index[{i, j + 1}]});
-    if (inside(i + 1, j) && inside(i + 1, j - 1))
-      triangles.push_back({v, index[{i + 1, j - 1}], index[{i + 1, j}]});
+    if (inside(i + 1, j) && inside(i + 1, j - 1)) triangles.push_back({v, index[{i + 1, j - 1}], index[{i + 1, j}]});
   }
   Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(points.size()));
   for (std::size_t k = 0; k < points.size(); ++k) x.col(static_cast<Eigen::Index>(k)) = points[k];
@@ -64,8 +63,7 @@ struct Case {
 }  // namespace
 
 TEST(WlcPowNetwork, LinearModuliMatchTheFedosovFormula) {
-  for (const Case& c : {Case{1.0 / 2.2, 2.0, 0.5, 0.01}, Case{0.3, 2.0, 1.3, 0.2},
-                        Case{0.6, 3.0, 0.8, 0.05}}) {
+  for (const Case& c : {Case{1.0 / 2.2, 2.0, 0.5, 0.01}, Case{0.3, 2.0, 1.3, 0.2}, Case{0.6, 3.0, 0.8, 0.05}}) {
     const TriangleMesh patch = hexagonal_patch(4, c.l0);
     WlcPowParameters p;
     p.x0 = c.x0, p.exponent_m = c.m, p.persistence_length = c.p, p.kBT = 1.3;
@@ -73,17 +71,19 @@ TEST(WlcPowNetwork, LinearModuliMatchTheFedosovFormula) {
     const double k_p = stress_free_power_coefficient(c.l0, c.x0, c.p, c.m, p.kBT);
     EXPECT_NEAR(springs.power_coefficient(0), k_p, 1e-12 * k_p);
     const double mu0 = wlc_pow_shear_modulus(c.l0, c.x0, c.p, k_p, c.m, p.kBT);
-    const double pure = energy_density_curvature(springs, patch, c.l0, [](double e) {
-      return Eigen::Vector3d(1 + e, 1 - e, 1).asDiagonal().toDenseMatrix();
-    }) / 4.0;
+    const double pure = energy_density_curvature(
+                            springs, patch, c.l0,
+                            [](double e) { return Eigen::Vector3d(1 + e, 1 - e, 1).asDiagonal().toDenseMatrix(); }) /
+                        4.0;
     const double simple = energy_density_curvature(springs, patch, c.l0, [](double g) {
       Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
       F(0, 1) = g;
       return F;
     });
-    const double area = energy_density_curvature(springs, patch, c.l0, [](double e) {
-      return ((1 + e) * Eigen::Matrix3d::Identity()).eval();
-    }) / 4.0;
+    const double area =
+        energy_density_curvature(springs, patch, c.l0,
+                                 [](double e) { return ((1 + e) * Eigen::Matrix3d::Identity()).eval(); }) /
+        4.0;
     EXPECT_NEAR(pure / mu0, 1.0, 1e-4) << "x0 " << c.x0;
     EXPECT_NEAR(simple / mu0, 1.0, 1e-4) << "x0 " << c.x0;
     EXPECT_NEAR(area / (2.0 * mu0), 1.0, 1e-4) << "x0 " << c.x0;
@@ -116,8 +116,8 @@ TEST(WlcPowSpring, EnergyDerivativeIsTheFedosovForce) {
   const double l_max = 2.0, p = 0.3, k_p = 0.7, m = 2.0, kBT = 1.5;
   for (double l : {0.2, 0.9, 1.5, 1.9}) {
     const double h = 1e-6;
-    const double numeric = (wlc_pow_energy(l + h, l_max, p, k_p, m, kBT) -
-                            wlc_pow_energy(l - h, l_max, p, k_p, m, kBT)) / (2 * h);
+    const double numeric =
+        (wlc_pow_energy(l + h, l_max, p, k_p, m, kBT) - wlc_pow_energy(l - h, l_max, p, k_p, m, kBT)) / (2 * h);
     const double x = l / l_max;
     const double fedosov = kBT / p * (1.0 / (4.0 * (1 - x) * (1 - x)) - 0.25 + x) - k_p / (l * l);
     EXPECT_NEAR(numeric, fedosov, 1e-6 * std::abs(fedosov) + 1e-8) << l;

@@ -16,7 +16,8 @@ using biofsi::membrane::test_support::perturbed;
 TEST(WlcPowStiffness, IsTheDerivativeOfTheTension) {
   const double l_max = 1.0, p = 0.01, k_p = 0.002, m = 2.0, kBT = 1.0, h = 1e-6;
   for (double x : {0.3, 0.5, 0.8, 0.95, 0.99}) {
-    const double fd = (wlc_pow_tension(x + h, l_max, p, k_p, m, kBT) - wlc_pow_tension(x - h, l_max, p, k_p, m, kBT)) / (2 * h);
+    const double fd =
+        (wlc_pow_tension(x + h, l_max, p, k_p, m, kBT) - wlc_pow_tension(x - h, l_max, p, k_p, m, kBT)) / (2 * h);
     EXPECT_NEAR(wlc_pow_stiffness(x, l_max, p, k_p, m, kBT), fd, 1e-6 * std::abs(fd)) << x;
   }
 }

@@ -37,8 +37,7 @@ inline FilamentParameters pendulum_parameters(int segments, double stretching, d
 
 inline Filament released_pendulum(const FilamentParameters& p, double theta, double g = 10.0) {
   const Eigen::Vector3d direction(std::sin(theta), 0.0, -std::cos(theta));
-  Filament f(
-      p, prestretched_configuration(p, direction, p.excess_linear_density * g * std::cos(theta)));
+  Filament f(p, prestretched_configuration(p, direction, p.excess_linear_density * g * std::cos(theta)));
   f.set_uniform_external_force_density(Eigen::Vector3d(0.0, 0.0, -p.excess_linear_density * g));
   return f;
 }
@@ -52,8 +51,7 @@ inline double total_energy(const Filament& f) {
 inline void relax(Filament& f, double duration) {
   const double dt = f.stable_time_step();
   const auto steps = static_cast<long>(std::ceil(duration / dt));
-  for (long k = 0; k < steps; ++k)
-    f.step(dt);
+  for (long k = 0; k < steps; ++k) f.step(dt);
 }
 
-} // namespace biofsi::structure::testing
+}  // namespace biofsi::structure::testing

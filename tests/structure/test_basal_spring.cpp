@@ -41,5 +41,5 @@ TEST(BasalSpring, ResnickConstantsStopRestoringBeyondTwoPointSixDegrees) {
   EXPECT_NEAR(s.stiffness(0.023, length), 0.0, 1e-13 * length);
   EXPECT_TRUE(s.is_restoring(0.04, length));
   EXPECT_FALSE(s.is_restoring(0.05, length));
-  EXPECT_FALSE(s.is_restoring(-0.248, length)); // the thesis's 14.2 degrees
+  EXPECT_FALSE(s.is_restoring(-0.248, length));  // the thesis's 14.2 degrees
 }

@@ -70,6 +70,5 @@ TEST(FilamentDrag, ImpulseMatchesMomentumWithoutInternalForces) {
 TEST(FilamentDrag, RejectsBadInput) {
   Filament f(forceless(1.0));
   EXPECT_THROW(f.set_drag(Eigen::VectorXd::Constant(3, 1.0), f.velocities()), std::invalid_argument);
-  EXPECT_THROW(f.set_drag(Eigen::VectorXd::Constant(f.points(), -1.0), f.velocities()),
-               std::invalid_argument);
+  EXPECT_THROW(f.set_drag(Eigen::VectorXd::Constant(f.points(), -1.0), f.velocities()), std::invalid_argument);
 }

@@ -34,7 +34,7 @@ double energy_drift(double fraction) {
   return drift / 10.0;
 }
 
-} // namespace
+}  // namespace
 
 // Thesis 2.2: K_s is chosen so that the stretch ratio stays below 0.5 %.
 TEST(FilamentDynamics, LargeStretchingKeepsSwingingRopeInextensible) {
@@ -73,8 +73,7 @@ TEST(FilamentDynamics, MirroredInitialConditionGivesMirroredMotion) {
     Filament f(p, prestretched_configuration(p, Eigen::Vector3d::UnitZ(), 0.0));
     f.set_state(x, Filament::Points::Zero(3, x.cols()));
     f.external_force_density() = force;
-    for (int k = 0; k < 50; ++k)
-      f.advance(0.01);
+    for (int k = 0; k < 50; ++k) f.advance(0.01);
     return f;
   };
   const Filament a = run(Eigen::Matrix3d::Identity()), b = run(mirror);

@@ -10,8 +10,7 @@ using namespace biofsi::structure;
 
 namespace {
 
-void expect_refused(const std::function<void(FilamentParameters&)>& spoil,
-                    const std::string& name) {
+void expect_refused(const std::function<void(FilamentParameters&)>& spoil, const std::string& name) {
   FilamentParameters p;
   spoil(p);
   try {
@@ -22,11 +21,9 @@ void expect_refused(const std::function<void(FilamentParameters&)>& spoil,
   }
 }
 
-} // namespace
+}  // namespace
 
-TEST(FilamentParameters, DefaultsAreValid) {
-  EXPECT_NO_THROW(FilamentParameters{}.validate());
-}
+TEST(FilamentParameters, DefaultsAreValid) { EXPECT_NO_THROW(FilamentParameters{}.validate()); }
 
 TEST(FilamentParameters, RefusesBadValues) {
   expect_refused([](auto& p) { p.length = -1; }, "length");

@@ -28,8 +28,7 @@ const Regime regimes[] = {
     {"tension/hinged", BaseCondition::Hinged, 0.0, 1e4, 0.0},
     {"spring-dominated", BaseCondition::RotationalSpring, 1e-2, 0.03, 100.0},
     // The AtWall ghost is bounded by the clamped one: the bending limit applies.
-    {"stiff spring/at-wall", BaseCondition::RotationalSpring, 1e-2, 0.03, 100.0,
-     SpringAngle::AtWall},
+    {"stiff spring/at-wall", BaseCondition::RotationalSpring, 1e-2, 0.03, 100.0, SpringAngle::AtWall},
 };
 
 FilamentParameters parameters(const Regime& r, int segments) {
@@ -52,13 +51,11 @@ bool runs_stably(const FilamentParameters& p, double ratio, int steps = 3000) {
   std::normal_distribution<double> noise(0.0, 1e-6 * p.length);
   Filament::Points x = straight;
   for (Eigen::Index i = 1; i < x.cols(); ++i)
-    for (int c = 0; c < 3; ++c)
-      x(c, i) += noise(rng);
+    for (int c = 0; c < 3; ++c) x(c, i) += noise(rng);
   f.set_state(x, Filament::Points::Zero(3, x.cols()));
   const double dt = ratio * f.critical_time_step();
   try {
-    for (int k = 0; k < steps; ++k)
-      f.step(dt);
+    for (int k = 0; k < steps; ++k) f.step(dt);
   } catch (const FilamentUnstable&) {
     return false;
   }
@@ -75,7 +72,7 @@ double measured_limit_ratio(const FilamentParameters& p) {
   return stable;
 }
 
-} // namespace
+}  // namespace
 
 TEST(FilamentStability, StableBelowEstimateUnstableWellAbove) {
   for (const auto& r : regimes) {
@@ -111,8 +108,7 @@ TEST(FilamentStability, NonFiniteStepNamesTheParameters) {
   x(0, 8) += 1e-3;
   f.set_state(x, Filament::Points::Zero(3, x.cols()));
   try {
-    for (int k = 0; k < 100000; ++k)
-      f.step(3.0 * f.critical_time_step());
+    for (int k = 0; k < 100000; ++k) f.step(3.0 * f.critical_time_step());
     FAIL() << "expected FilamentUnstable";
   } catch (const FilamentUnstable& e) {
     const std::string what = e.what();
@@ -128,7 +124,7 @@ TEST(FilamentStability, AdvanceSubCyclesWithCeilOfTheRatio) {
   const double expected = std::ceil(dt_fluid / f.stable_time_step());
   EXPECT_EQ(f.advance(dt_fluid), static_cast<std::int64_t>(expected));
   EXPECT_NEAR(f.time(), dt_fluid, 1e-15);
-  EXPECT_EQ(f.advance(1e-9), 1); // below the limit: one step
+  EXPECT_EQ(f.advance(1e-9), 1);  // below the limit: one step
 }
 
 TEST(FilamentStability, NeutralBuoyancyNeedsTheCoupling) {
@@ -138,7 +134,7 @@ TEST(FilamentStability, NeutralBuoyancyNeedsTheCoupling) {
   EXPECT_THROW(f.step(1e-4), std::logic_error);
   EXPECT_THROW(f.advance(1e-2), std::logic_error);
   Filament::Points force;
-  f.elastic_force_density(force); // still available to an IB coupling
+  f.elastic_force_density(force);  // still available to an IB coupling
   EXPECT_EQ(force.cols(), 17);
-  EXPECT_EQ(force.cwiseAbs().maxCoeff(), 0.0); // straight and unstretched
+  EXPECT_EQ(force.cwiseAbs().maxCoeff(), 0.0);  // straight and unstretched
 }

@@ -28,15 +28,13 @@ Filament::Points arc(const FilamentParameters& p, double radius) {
   return x;
 }
 
-} // namespace
+}  // namespace
 
 TEST(FilamentStatics, StraightFilamentWithoutForceStaysAtRest) {
-  for (auto base :
-       {BaseCondition::Hinged, BaseCondition::Clamped, BaseCondition::RotationalSpring}) {
+  for (auto base : {BaseCondition::Hinged, BaseCondition::Clamped, BaseCondition::RotationalSpring}) {
     Filament f(unit_filament(16, base));
     const Filament::Points start = f.positions();
-    for (int k = 0; k < 2000; ++k)
-      f.step(0.9 * f.critical_time_step());
+    for (int k = 0; k < 2000; ++k) f.step(0.9 * f.critical_time_step());
     // Only round-off of the collinear points i * ds (a K_s * 1e-16 tension) may act.
     EXPECT_LT((f.positions() - start).cwiseAbs().maxCoeff(), 1e-14) << static_cast<int>(base);
     EXPECT_LT(f.velocities().cwiseAbs().maxCoeff(), 1e-11) << static_cast<int>(base);
@@ -51,15 +49,14 @@ TEST(FilamentStatics, BendingForceOfCircularArc) {
   double previous_error = 0.0;
   for (int segments : {16, 32}) {
     auto p = unit_filament(segments, BaseCondition::Clamped);
-    p.stretching = 0.0; // bending only
+    p.stretching = 0.0;  // bending only
     Filament f(p, arc(p, radius));
     Filament::Points force;
     f.elastic_force_density(force);
     const Eigen::Vector3d centre(radius, 0.0, 0.0);
     double error = 0.0;
     for (int i = 2; i <= segments - 2; ++i) {
-      const Eigen::Vector3d expected =
-          -p.bending * std::pow(kappa, 4) * (f.positions().col(i) - centre);
+      const Eigen::Vector3d expected = -p.bending * std::pow(kappa, 4) * (f.positions().col(i) - centre);
       error = std::max(error, (force.col(i) - expected).norm() / expected.norm());
     }
     const double dsk = f.ds() * kappa;
@@ -70,11 +67,11 @@ TEST(FilamentStatics, BendingForceOfCircularArc) {
     previous_error = error;
 
     const auto d = f.diagnostics();
-    for (int i = 0; i < segments; ++i) { // the clamped ghost gives the base value too
+    for (int i = 0; i < segments; ++i) {  // the clamped ghost gives the base value too
       EXPECT_NEAR(d.curvature_magnitude[i], kappa, 0.1 * kappa * dsk * dsk) << i;
       EXPECT_GT(d.curvature[i], 0.0) << "curving towards +x is positive";
     }
-    EXPECT_EQ(d.curvature_magnitude[segments], 0.0); // the free tip
+    EXPECT_EQ(d.curvature_magnitude[segments], 0.0);  // the free tip
     // Trapezoid weights with the free tip's kappa = 0: the last half segment is missing.
     EXPECT_NEAR(d.bending_energy, 0.5 * p.bending * kappa * kappa * (p.length - 0.5 * f.ds()),
                 0.1 * kappa * kappa * p.length * dsk * dsk);
@@ -84,11 +81,11 @@ TEST(FilamentStatics, BendingForceOfCircularArc) {
 // Clamped cantilever under a uniform transverse load q: Euler-Bernoulli w(L) = q L^4/(8 K_b).
 // The damped filament relaxes to the static state (the first mode is critically damped).
 TEST(FilamentStatics, ClampedCantileverTipDeflection) {
-  const double q = 1e-3; // w/L ~ 1e-4: geometric nonlinearity negligible
+  const double q = 1e-3;  // w/L ~ 1e-4: geometric nonlinearity negligible
   double previous_error = 0.0;
   for (int segments : {16, 32}) {
     auto p = unit_filament(segments, BaseCondition::Clamped);
-    p.damping = 2.0 * 3.516; // 2 omega_1 sqrt(rho_d K_b) / L^2
+    p.damping = 2.0 * 3.516;  // 2 omega_1 sqrt(rho_d K_b) / L^2
     Filament f(p);
     f.set_uniform_external_force_density(Eigen::Vector3d(q, 0.0, 0.0));
     relax(f, 12.0);
@@ -121,40 +118,33 @@ TEST(FilamentStatics, BasalSpringBalancesTipLoadMoment) {
         const double inertia = p.length * p.length * p.length / 3.0;
         const double omega = std::sqrt(p.spring.stiffness(theta_target, p.length) / inertia);
         p.damping = 2.0 * omega;
-        const double force =
-            p.spring.moment(theta_target, p.length) / (p.length * std::cos(theta_target));
+        const double force = p.spring.moment(theta_target, p.length) / (p.length * std::cos(theta_target));
 
         Filament f(p);
         f.add_point_force(p.segments, Eigen::Vector3d(direction * force, 0.0, 0.0));
         relax(f, 30.0 / omega);
         const auto d = f.diagnostics();
         const double theta_segment = std::abs(d.basal_angle);
-        const double theta =
-            angle == SpringAngle::AtWall ? std::abs(d.basal_angle_at_wall) : theta_segment;
+        const double theta = angle == SpringAngle::AtWall ? std::abs(d.basal_angle_at_wall) : theta_segment;
         const std::string label = "angle " + std::to_string(static_cast<int>(angle)) + " units " +
-                                  std::to_string(static_cast<int>(units)) + " direction " +
-                                  std::to_string(direction);
+                                  std::to_string(static_cast<int>(units)) + " direction " + std::to_string(direction);
         EXPECT_GT(d.basal_angle * direction, 0.0) << "theta takes the sign of the deflection";
 
         // Discrete moment balance about the base: the spring ghost's force on point 1,
         // -(M/ds) N0, has the moment M |X_1 - X_0| / ds cos(theta_segment - theta);
         // tension and bending are torque-free.
         const double first = (f.positions().col(1) - f.positions().col(0)).norm() / f.ds();
-        EXPECT_NEAR(force * d.tip_height,
-                    p.spring.moment(theta, p.length) * first * std::cos(theta_segment - theta),
+        EXPECT_NEAR(force * d.tip_height, p.spring.moment(theta, p.length) * first * std::cos(theta_segment - theta),
                     1e-6 * force * p.length)
             << label;
 
         // Root of the rigid-rod balance (bending adds ~F L^3/(3 K_b) to the tip path).
-        auto balance = [&](double t) {
-          return force * p.length * std::cos(t) - p.spring.moment(t, p.length);
-        };
+        auto balance = [&](double t) { return force * p.length * std::cos(t) - p.spring.moment(t, p.length); };
         boost::math::tools::eps_tolerance<double> tol(40);
         const auto root = boost::math::tools::bisect(balance, 0.0, 1.0, tol);
         EXPECT_NEAR(theta, 0.5 * (root.first + root.second), 2e-3 * theta_target) << label;
         // The ghost point imposes K_b kappa(0) = M(theta).
-        EXPECT_NEAR(d.curvature_magnitude[0] * p.bending, p.spring.moment(theta, p.length), 1e-12)
-            << label;
+        EXPECT_NEAR(d.curvature_magnitude[0] * p.bending, p.spring.moment(theta, p.length), 1e-12) << label;
       }
     }
   }
@@ -175,15 +165,14 @@ TEST(FilamentStatics, SpringCantileverConvergesWithTheExpectedOrder) {
       p.stretching = 1e4;
       p.spring = BasalSpring{k_r, 0.0, SpringUnits::MomentPerRadian};
       p.spring_angle = angle;
-      p.damping = 4.0; // near-critical for the first mode (omega_1 ~ 3)
+      p.damping = 4.0;  // near-critical for the first mode (omega_1 ~ 3)
       Filament f(p);
       f.add_point_force(segments, Eigen::Vector3d(force, 0.0, 0.0));
       relax(f, 20.0);
       const auto d = f.diagnostics();
       errors.push_back(std::abs(d.tip_deflection_signed - w_exact) / w_exact);
-      const double spring_theta =
-          angle == SpringAngle::AtWall ? d.basal_angle_at_wall : d.basal_angle;
-      EXPECT_NEAR(spring_theta, theta_exact, 1e-6 * theta_exact); // the global balance
+      const double spring_theta = angle == SpringAngle::AtWall ? d.basal_angle_at_wall : d.basal_angle;
+      EXPECT_NEAR(spring_theta, theta_exact, 1e-6 * theta_exact);  // the global balance
     }
     const double order = std::log2(errors[1] / errors[2]);
     if (angle == SpringAngle::FirstSegment) {
@@ -199,12 +188,11 @@ TEST(FilamentStatics, SpringCantileverConvergesWithTheExpectedOrder) {
 // Rigid rotation about the base: angles, heights and the tip angular speed are exact.
 TEST(FilamentStatics, DiagnosticsOfRigidRotation) {
   auto p = unit_filament(10, BaseCondition::Hinged);
-  Filament f(p); // the reference: straight along the normal
+  Filament f(p);  // the reference: straight along the normal
   const double phi = 0.4, omega = -1.7;
   const Eigen::Vector3d dir(std::sin(phi), 0.0, std::cos(phi));
   Filament::Points x = straight_configuration(p, dir), u(3, x.cols());
-  for (Eigen::Index i = 0; i < x.cols(); ++i)
-    u.col(i) = omega * f.binormal().cross(x.col(i));
+  for (Eigen::Index i = 0; i < x.cols(); ++i) u.col(i) = omega * f.binormal().cross(x.col(i));
   f.set_state(x, u);
   const auto d = f.diagnostics();
   EXPECT_NEAR(d.basal_angle, phi, 1e-14);
@@ -215,5 +203,5 @@ TEST(FilamentStatics, DiagnosticsOfRigidRotation) {
   EXPECT_NEAR(d.tip_deflection, std::sin(phi), 1e-14);
   EXPECT_NEAR(d.max_curvature, 0.0, 1e-12);
   EXPECT_NEAR(d.max_stretch, 0.0, 1e-14);
-  EXPECT_NEAR(d.kinetic_energy, 0.5 * omega * omega / 3.0, 0.01); // trapezoid: 1/3 + ds^2/6
+  EXPECT_NEAR(d.kinetic_energy, 0.5 * omega * omega / 3.0, 0.01);  // trapezoid: 1/3 + ds^2/6
 }

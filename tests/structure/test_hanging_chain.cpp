@@ -32,8 +32,7 @@ TEST(HangingChainSeries, TipFallsFreelyUntilThePivotSignalArrives) {
   const double arrival = 2.0 * std::sqrt(length / g);
   for (double f : {0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 1.0}) {
     const double t = f * arrival;
-    EXPECT_NEAR(series.tip_displacement(t), theta * length * (1.0 - g * t * t / (2.0 * length)),
-                1e-6 * theta * length)
+    EXPECT_NEAR(series.tip_displacement(t), theta * length * (1.0 - g * t * t / (2.0 * length)), 1e-6 * theta * length)
         << "t = " << t;
   }
 }
@@ -44,18 +43,17 @@ TEST(HangingChainSeries, InitialShapeIsStraightRope) {
   const HangingChainSeries series(length, 10.0, theta);
   for (double s : {0.25, 0.5, 1.0, 1.5, 2.0})
     EXPECT_NEAR(series.displacement(s, 0.0), theta * s, 1e-6 * theta * length) << "s = " << s;
-  EXPECT_NEAR(series.displacement(0.0, 0.3), 0.0, 1e-6 * theta * length); // the pivot
+  EXPECT_NEAR(series.displacement(0.0, 0.3), 0.0, 1e-6 * theta * length);  // the pivot
 }
 
 TEST(HangingChainSeries, FirstPeriodAndScaling) {
   const HangingChainSeries unit(1.0, 1.0, 0.1);
-  EXPECT_NEAR(unit.first_period(), 5.2255, 1e-4); // 5.2255 sqrt(L/g)
+  EXPECT_NEAR(unit.first_period(), 5.2255, 1e-4);  // 5.2255 sqrt(L/g)
   // Dimensional scaling: x / (theta L) depends only on t sqrt(g/L).
   const HangingChainSeries scaled(4.0, 9.0, 0.05);
   const double t = 1.3, t_scaled = t / std::sqrt(9.0 / 4.0);
-  EXPECT_NEAR(scaled.tip_displacement(t_scaled) / (0.05 * 4.0), unit.tip_displacement(t) / 0.1,
-              1e-9);
-  EXPECT_GT(unit.terms(), 1000u); // the i^-2.5 tail needs many terms
+  EXPECT_NEAR(scaled.tip_displacement(t_scaled) / (0.05 * 4.0), unit.tip_displacement(t) / 0.1, 1e-9);
+  EXPECT_GT(unit.terms(), 1000u);  // the i^-2.5 tail needs many terms
 }
 
 TEST(HangingChainSeries, RejectsBadInput) {

@@ -67,8 +67,8 @@ TEST(Describe, AlignedLinesWithTheBaselineNumbers) {
   FlowDescription flow{24e-6, 0.01, 119.366207, std::nullopt, std::nullopt, {80, 16, 40}, 2.234e5, 344};
   const std::string text = describe(u, flow);
   for (const std::string expected :
-       {"Re = u0 D / nu", "0.2\n", "Wo = D sqrt(2 pi f / nu)", "0.6\n", "3.75e-08 s", "2.234e+05 steps",
-        "0.00125\n", "0.002165\n", "80 x 16 x 40 = 5.12e4", "1.76e7 bytes (344 bytes/cell)", "1.14e10\n", "1.667e+05 Pa/m"})
+       {"Re = u0 D / nu", "0.2\n", "Wo = D sqrt(2 pi f / nu)", "0.6\n", "3.75e-08 s", "2.234e+05 steps", "0.00125\n",
+        "0.002165\n", "80 x 16 x 40 = 5.12e4", "1.76e7 bytes (344 bytes/cell)", "1.14e10\n", "1.667e+05 Pa/m"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " in\n" << text;
   // Aligned: the SI column starts at the same place on every line.
   const auto si_column = text.find("SI");

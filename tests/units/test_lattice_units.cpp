@@ -58,11 +58,23 @@ TEST(LatticeUnits, BaselineFlowInLatticeUnitsByHand) {
 
 TEST(LatticeUnits, RoundTripsForEveryDimension) {
   const LatticeUnits u = LatticeUnits::from_mach({8e-6, 60}, 3.3e-6, 1025, 2e-3, 0.05);
-  const Dimension all[] = {dim::length,      dim::time,          dim::mass,         dim::velocity,
-                           dim::acceleration, dim::frequency,     dim::density,      dim::force,
-                           dim::force_density, dim::pressure_gradient, dim::pressure, dim::kinematic_viscosity,
-                           dim::dynamic_viscosity, dim::energy,   dim::bending_rigidity,
-                           dim::power_law_consistency(0.5), dim::power_law_consistency(1.5)};
+  const Dimension all[] = {dim::length,
+                           dim::time,
+                           dim::mass,
+                           dim::velocity,
+                           dim::acceleration,
+                           dim::frequency,
+                           dim::density,
+                           dim::force,
+                           dim::force_density,
+                           dim::pressure_gradient,
+                           dim::pressure,
+                           dim::kinematic_viscosity,
+                           dim::dynamic_viscosity,
+                           dim::energy,
+                           dim::bending_rigidity,
+                           dim::power_law_consistency(0.5),
+                           dim::power_law_consistency(1.5)};
   for (const Dimension d : all)
     for (const double x : {1e-12, 0.37, 42.0, -5e3}) {
       EXPECT_NEAR(u.to_si(u.to_lattice(x, d), d), x, 1e-14 * std::abs(x));
@@ -76,7 +88,8 @@ TEST(LatticeUnits, DerivedDimensionsAreConsistent) {
   const auto lat = [&](double v, Dimension d) { return u.to_lattice(v, d); };
   EXPECT_NEAR(lat(L / T, dim::velocity), lat(L, dim::length) / lat(T, dim::time), 1e-12 * lat(L / T, dim::velocity));
   EXPECT_NEAR(lat(M * L / (T * T), dim::force),
-              lat(M, dim::mass) * lat(L, dim::length) / std::pow(lat(T, dim::time), 2), 1e-12 * lat(M * L / (T * T), dim::force));
+              lat(M, dim::mass) * lat(L, dim::length) / std::pow(lat(T, dim::time), 2),
+              1e-12 * lat(M * L / (T * T), dim::force));
   // The viscosity conversion is the power-law consistency with n = 1 (m = nu).
   EXPECT_DOUBLE_EQ(u.scale(dim::power_law_consistency(1)), u.scale(dim::kinematic_viscosity));
   // Pressure gradient = pressure / length.
@@ -107,13 +120,22 @@ TEST(LatticeUnits, BadParametersNameTheParameterAndValue) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(message([] { LatticeUnits::from_tau({D, 80}, nu, rho, 0.5); }),
-            "relaxation time tau = 0.5 is not allowed: need tau > 0.5 (nu = (tau - 0.5) c_s^2 dt, eq. 11, must be positive)");
-  EXPECT_EQ(message([] { LatticeUnits::from_tau({D, 80}, -1.2e-6, rho, 1); }),
+  EXPECT_EQ(
+      message([] {
+        LatticeUnits::from_tau({D, 80}, nu, rho, 0.5);
+      }),
+      "relaxation time tau = 0.5 is not allowed: need tau > 0.5 (nu = (tau - 0.5) c_s^2 dt, eq. 11, must be positive)");
+  EXPECT_EQ(message([] {
+              LatticeUnits::from_tau({D, 80}, -1.2e-6, rho, 1);
+            }),
             "viscosity nu = -1.2e-06 m^2/s is not allowed: need a finite value > 0");
-  EXPECT_EQ(message([] { LatticeUnits::from_tau({D, 0}, nu, rho, 1); }),
+  EXPECT_EQ(message([] {
+              LatticeUnits::from_tau({D, 0}, nu, rho, 1);
+            }),
             "cells per reference length = 0 cells is not allowed: need a finite value > 0");
-  EXPECT_EQ(message([] { LatticeUnits::from_mach({D, 80}, nu, rho, 0.01, 0); }),
+  EXPECT_EQ(message([] {
+              LatticeUnits::from_mach({D, 80}, nu, rho, 0.01, 0);
+            }),
             "Mach number = 0 is not allowed: need a finite value > 0");
 }
 

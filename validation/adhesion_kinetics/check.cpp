@@ -82,8 +82,7 @@ struct Chain {
 };
 
 Chain chain(const AdhesionParameters& par) {
-  return {on_rate(par, kGap), off_rate(par, kGap), on_probability(par, kGap),
-          off_probability(par, kGap)};
+  return {on_rate(par, kGap), off_rate(par, kGap), on_probability(par, kGap), off_probability(par, kGap)};
 }
 
 // Bond count after each step 1..steps (index 0: the empty start) for one seed.
@@ -116,8 +115,8 @@ double fit_rate(const std::vector<double>& bonds, double stationary, double dt) 
 
 // Seeds seed_base, seed_base + 1, ...: each (law, dt) gets its own, so that the rows are
 // statistically independent.
-Relaxation measure_relaxation(AdhesionParameters par, const Patch& patch, int seeds,
-                              double duration, std::uint64_t seed_base) {
+Relaxation measure_relaxation(AdhesionParameters par, const Patch& patch, int seeds, double duration,
+                              std::uint64_t seed_base) {
   const long steps = std::lround(duration / par.dt);
   const double settle = 20.0 / chain(par).continuum_rate();
   const long first = std::lround(settle / par.dt);
@@ -161,8 +160,8 @@ struct Lifetimes {
   long bonds = 0, ruptured = 0;
 };
 
-Lifetimes measure_lifetimes(AdhesionParameters par, const Patch& patch, int seeds,
-                            double duration, std::uint64_t seed_base) {
+Lifetimes measure_lifetimes(AdhesionParameters par, const Patch& patch, int seeds, double duration,
+                            std::uint64_t seed_base) {
   const long steps = std::lround(duration / par.dt);
   std::vector<long> survivors(steps + 1, 0);  // first bonds still alive after step n
   long exposure = 0, ruptured = 0, total = 0;
@@ -215,8 +214,7 @@ int main(int argc, char** argv) {
   const double relax_time = quick ? 0.5 : 2.0, lifetimes = quick ? 6.0 : 10.0;
   std::printf("patch: %ld receptor-ligand pairs at gap %.3f; Table 6.1 rates at l = gap: "
               "k_on = %.2f, k_off = %.4f\n",
-              static_cast<long>(patch.receptors.cols()), kGap, on_rate(table, kGap),
-              off_rate(table, kGap));
+              static_cast<long>(patch.receptors.cols()), kGap, on_rate(table, kGap), off_rate(table, kGap));
 
   // (1) relaxation and stationary bond number, dt, dt/2, dt/4.
   std::vector<Relaxation> relaxations;
@@ -231,28 +229,24 @@ int main(int argc, char** argv) {
     const double rule_bias = std::abs(c.discrete_fraction() - c.continuum_fraction());
     std::printf("dt = %.3g: bound fraction %.6f +- %.6f (continuum %.6f, rule %.6f); rate %.2f "
                 "+- %.2f (continuum %.2f, rule %.2f); %.1f s\n",
-                par.dt, r.fraction.mean, r.fraction.error, c.continuum_fraction(),
-                c.discrete_fraction(), r.rate.mean, r.rate.error, c.continuum_rate(),
-                c.discrete_rate(par.dt), clock.seconds());
-    summary.error_row(with_dt("bound fraction vs rule p/(p+q) (abs)", h), r.fraction.mean,
-                      c.discrete_fraction(), std::abs(r.fraction.mean - c.discrete_fraction()),
-                      4.0 * r.fraction.error, clock.seconds());
-    summary.error_row(with_dt("bound fraction vs k_on/(k_on+k_off) (abs)", h), r.fraction.mean,
-                      c.continuum_fraction(), std::abs(r.fraction.mean - c.continuum_fraction()),
-                      4.0 * r.fraction.error + rule_bias);
+                par.dt, r.fraction.mean, r.fraction.error, c.continuum_fraction(), c.discrete_fraction(), r.rate.mean,
+                r.rate.error, c.continuum_rate(), c.discrete_rate(par.dt), clock.seconds());
+    summary.error_row(with_dt("bound fraction vs rule p/(p+q) (abs)", h), r.fraction.mean, c.discrete_fraction(),
+                      std::abs(r.fraction.mean - c.discrete_fraction()), 4.0 * r.fraction.error, clock.seconds());
+    summary.error_row(with_dt("bound fraction vs k_on/(k_on+k_off) (abs)", h), r.fraction.mean, c.continuum_fraction(),
+                      std::abs(r.fraction.mean - c.continuum_fraction()), 4.0 * r.fraction.error + rule_bias);
     summary.info_row(with_dt("bound fraction standard error", h), r.fraction.error);
     summary.info_row(with_dt("unbound fraction / continuum 1-pi", h),
                      (1.0 - r.fraction.mean) / (1.0 - c.continuum_fraction()));
-    summary.error_row(with_dt("relaxation rate vs k_on+k_off (rel)", h), r.rate.mean,
-                      c.continuum_rate(), std::abs(r.rate.mean / c.continuum_rate() - 1.0),
+    summary.error_row(with_dt("relaxation rate vs k_on+k_off (rel)", h), r.rate.mean, c.continuum_rate(),
+                      std::abs(r.rate.mean / c.continuum_rate() - 1.0),
                       (4.0 * r.rate.error + std::abs(c.discrete_rate(par.dt) - c.continuum_rate())) /
                           c.continuum_rate());
     summary.info_row(with_dt("relaxation rate standard error", h), r.rate.error);
     steps.push_back(par.dt);
     biases.push_back(std::abs(r.fraction.mean - c.continuum_fraction()));
   }
-  summary.order_row("bound fraction bias vs continuum, order in dt", bv::observed_order(steps, biases),
-                    0.8);
+  summary.order_row("bound fraction bias vs continuum, order in dt", bv::observed_order(steps, biases), 0.8);
 
   // (2) lifetimes at fixed extension, three rate laws, dt and dt/2.
   struct Law {
@@ -263,8 +257,7 @@ int main(int argc, char** argv) {
   amplified.sigma_off = 20.0 * table.sigma_off;
   bell.rupture_law = RuptureLaw::bell;
   bell.bell_length = 1e-5;  // x_b K_s (l - l0) / kBT = 0.23 at l = gap
-  const Law laws[] = {{"Table 6.1", table}, {"sigma_off x 20", amplified},
-                      {"Bell x_b = 1e-5", bell}};
+  const Law laws[] = {{"Table 6.1", table}, {"sigma_off x 20", amplified}, {"Bell x_b = 1e-5", bell}};
   for (int li = 0; li < 3; ++li) {
     const Law& law = laws[li];
     std::vector<Lifetimes> fits;
@@ -272,21 +265,20 @@ int main(int argc, char** argv) {
       bv::Stopwatch clock;
       AdhesionParameters par = law.par;
       par.dt = table.dt / (1 << h);
-      const Lifetimes l = measure_lifetimes(par, patch, life_seeds, lifetimes / off_rate(par, kGap),
-                                            10000 + 1000 * li + 100 * h);
+      const Lifetimes l =
+          measure_lifetimes(par, patch, life_seeds, lifetimes / off_rate(par, kGap), 10000 + 1000 * li + 100 * h);
       fits.push_back(l);
       const double k = off_rate(par, kGap);
       std::printf("%s, dt = %.3g: k_off fit %.4f +- %.4f (eq. %.4f, k_off0 %.2f), %ld of %ld "
                   "ruptured, KS %.3f; %.1f s\n",
-                  law.name, par.dt, l.k_off, l.error, k, par.k_off0, l.ruptured, l.bonds,
-                  l.ks_statistic, clock.seconds());
+                  law.name, par.dt, l.k_off, l.error, k, par.k_off0, l.ruptured, l.bonds, l.ks_statistic,
+                  clock.seconds());
       const std::string tag = std::string(law.name) + ": ";
       summary.error_row(with_dt(tag + "fitted k_off vs rate law at l = gap (rel)", h), l.k_off, k,
                         std::abs(l.k_off / k - 1.0), 4.0 * l.error / k, clock.seconds());
-      summary.error_row(with_dt(tag + "survival vs exp(-k_off t), sqrt(N) KS", h), l.ks_statistic,
-                        0.0, l.ks_statistic, 1.63);
-      summary.info_row(with_dt(tag + "(fitted k_off - k_off0) / standard error", h),
-                       (l.k_off - par.k_off0) / l.error);
+      summary.error_row(with_dt(tag + "survival vs exp(-k_off t), sqrt(N) KS", h), l.ks_statistic, 0.0, l.ks_statistic,
+                        1.63);
+      summary.info_row(with_dt(tag + "(fitted k_off - k_off0) / standard error", h), (l.k_off - par.k_off0) / l.error);
     }
     const double diff = std::abs(fits[0].k_off - fits[1].k_off);
     summary.error_row(std::string(law.name) + ": k_off(dt) - k_off(dt/2) (abs)", diff, 0.0, diff,

@@ -6,8 +6,8 @@
 //   duct        the square duct, 1 x H x H (square_duct/duct_case.hpp), relative L2 over
 //               the cross-section against the series;
 //   womersley   the chapter-4 channel without cilium at Wo = 1.5 (womersley/womersley_case.hpp,
-//               N cells per L, a multiple of 5: the box's W_d = 0.8 N cells), error of the WSS first harmonic: hypot(relative amplitude
-//               error, phase error in rad), the first-order size of |C_measured / C - 1|.
+//               N cells per L, a multiple of 5: the box's W_d = 0.8 N cells), error of the WSS first harmonic:
+//               hypot(relative amplitude error, phase error in rad), the first-order size of |C_measured / C - 1|.
 // Steady problems stop when the profile along z at y = H/2 changes by less than
 // --tolerance of its maximum over 0.05 H^2 / nu steps (viscous_time_criterion); the
 // Womersley problem runs one period, then samples the next at 32 phases.
@@ -99,8 +99,8 @@ void describe(const Options& o) {
       const auto s = cilium::lattice_setup(c.physical, c.resolution);
       const double nu = s.units.lattice_viscosity(), w = 2 * std::numbers::pi / s.period;
       const auto C = validation::womersley::exact_wss(s.drive_amplitude, w, nu, 2.0 * s.extent.nz);
-      std::printf("%d,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", n, tau, s.extent.nz, s.period, s.drive_amplitude,
-                  nu, std::abs(C), std::arg(C));
+      std::printf("%d,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", n, tau, s.extent.nz, s.period, s.drive_amplitude, nu,
+                  std::abs(C), std::arg(C));
     }
 }
 

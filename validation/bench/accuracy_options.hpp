@@ -38,8 +38,8 @@ inline std::vector<double> parse_numbers(const OptionErrors& errors, const std::
 }
 
 // A comma list of names, each one of `allowed` (itself a comma list).
-inline std::vector<std::string> parse_names(const OptionErrors& errors, const std::string& key,
-                                            const std::string& text, const std::string& allowed) {
+inline std::vector<std::string> parse_names(const OptionErrors& errors, const std::string& key, const std::string& text,
+                                            const std::string& allowed) {
   std::vector<std::string> items;
   std::istringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {

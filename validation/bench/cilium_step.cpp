@@ -74,16 +74,17 @@ void bench(int cells_per_length, long steps) {
   const double cells = double(e.cells()), both = cells + double(column.setup().extent.cells());
   const double mlups = both / coupled / 1e6, kernel_mlups = cells / kernel_s / 1e6;
   std::printf("baseline_N%d_%dx%dx%d,%.0f,%g,%d,%.4g,%.4g,%.4g,%.4f,%.4f,%.4f,%.4g,%.4g\n", cells_per_length, e.nx,
-              e.ny, e.nz, cells, r.tau, omp_get_max_threads(), 1 / coupled, mlups, kernel_mlups, ib / fluid, 1 - (fluid + ib + column_s) / coupled,
-              mlups / kernel_mlups, column_s, box_s);
+              e.ny, e.nz, cells, r.tau, omp_get_max_threads(), 1 / coupled, mlups, kernel_mlups, ib / fluid,
+              1 - (fluid + ib + column_s) / coupled, mlups / kernel_mlups, column_s, box_s);
   std::fflush(stdout);
 }
 
 }  // namespace
 
 int main() {
-  std::printf("case,cells,tau,threads,steps_per_s,cell_mlups,kernel_mlups,ib_fraction,rest_fraction,coupled_over_kernel,"
-              "reference_column_s,reference_box_s\n");
+  std::printf(
+      "case,cells,tau,threads,steps_per_s,cell_mlups,kernel_mlups,ib_fraction,rest_fraction,coupled_over_kernel,"
+      "reference_column_s,reference_box_s\n");
   bench(10, 400);
   bench(20, 100);
   bench(40, 20);

@@ -31,26 +31,22 @@ long positive_argument(const char* text, const char* name) {
   return v;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   const long steps = argc > 1 ? positive_argument(argv[1], "STEPS") : 10;
   const long reps = argc > 2 ? positive_argument(argv[2], "REPS") : 5;
-  biofsi::ctc::CtcParameters p; // Table 6.1, curved vessel, f = 30
-  p.fluid.dt = 1e-3;            // the quick profile (reproductions/chapter6/sweep.conf)
+  biofsi::ctc::CtcParameters p;  // Table 6.1, curved vessel, f = 30
+  p.fluid.dt = 1e-3;             // the quick profile (reproductions/chapter6/sweep.conf)
   biofsi::ctc::CtcSystem system(p);
-  for (int k = 0; k < 3; ++k)
-    system.step();
+  for (int k = 0; k < 3; ++k) system.step();
   std::vector<double> ms, cpu_ms;
   for (long r = 0; r < reps; ++r) {
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
-    for (long k = 0; k < steps; ++k)
-      system.step();
+    for (long k = 0; k < steps; ++k) system.step();
     cpu_ms.push_back(1e3 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC / double(steps));
-    ms.push_back(1e3 *
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-                 double(steps));
+    ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(steps));
   }
   const auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -58,7 +54,6 @@ int main(int argc, char** argv) {
   };
   const double wall = median(ms), cpu = median(cpu_ms), n = double(system.particle_count());
   std::printf("case,threads,particles,ms_per_step,cpu_ms_per_step,particle_steps_per_s\n");
-  std::printf("curved_f30_quick,%d,%.0f,%.2f,%.2f,%.4g\n", omp_get_max_threads(), n, wall, cpu,
-              n / (wall * 1e-3));
+  std::printf("curved_f30_quick,%d,%.0f,%.2f,%.2f,%.4g\n", omp_get_max_threads(), n, wall, cpu, n / (wall * 1e-3));
   return 0;
 }

@@ -66,9 +66,9 @@ double median(std::vector<double> values) {
 }
 
 struct Measured {
-  double mlups;           // median of the repeats
-  double bandwidth_gbs;   // median paired in-place bandwidth
-  double fraction;        // median of the repeats' kernel/bandwidth ratios
+  double mlups;          // median of the repeats
+  double bandwidth_gbs;  // median paired in-place bandwidth
+  double fraction;       // median of the repeats' kernel/bandwidth ratios
 };
 
 Measured measure(const Variant& v, int n, double seconds_target, double fixed_bandwidth) {
@@ -118,12 +118,11 @@ int main(int argc, char** argv) {
   std::string only;
   po::options_description opts("biofsi_bench_lbm");
   opts.add_options()("help", "this text")("size", po::value(&size), "box edge (cells)")(
-      "size2", po::value(&size2), "a second box edge (0 = none)")(
-      "threads", po::value(&threads), "OpenMP threads")(
+      "size2", po::value(&size2), "a second box edge (0 = none)")("threads", po::value(&threads), "OpenMP threads")(
       "bandwidth-gbs", po::value(&bandwidth),
       "a fixed roofline bandwidth (GB/s) instead of the paired in-place measurement")(
-      "seconds", po::value(&seconds), "target seconds per repeat")(
-      "only", po::value(&only), "run only the kernel with this name");
+      "seconds", po::value(&seconds), "target seconds per repeat")("only", po::value(&only),
+                                                                   "run only the kernel with this name");
   po::variables_map vm;
   try {
     po::store(po::parse_command_line(argc, argv, opts), vm);
@@ -140,15 +139,14 @@ int main(int argc, char** argv) {
   std::vector<Variant> variants;
   for (auto c : biofsi::core::values_of<lbm::Collision>())
     for (auto f : biofsi::core::values_of<lbm::Forcing>())
-      for (auto v : biofsi::core::values_of<lbm::Viscosity>())
-        variants.push_back({c, f, v});
+      for (auto v : biofsi::core::values_of<lbm::Viscosity>()) variants.push_back({c, f, v});
   for (int n : {size, size2}) {
     if (n <= 0) continue;
     for (const auto& v : variants) {
       if (!only.empty() && kernel_name(v) != only) continue;
       const Measured m = measure(v, n, seconds, bandwidth);
-      std::printf("biofsi,%s,double,%ld,%d,%.2f,%.3f\n", kernel_name(v).c_str(), long(n) * n * n,
-                  threads, m.mlups, m.fraction);
+      std::printf("biofsi,%s,double,%ld,%d,%.2f,%.3f\n", kernel_name(v).c_str(), long(n) * n * n, threads, m.mlups,
+                  m.fraction);
       std::fflush(stdout);
       std::fprintf(stderr,
                    "# biofsi %s N=%d threads=%d: MLUPS median %.2f of 5; paired in-place "

@@ -29,9 +29,9 @@ namespace {
 
 struct Options {
   int threads = 1;
-  std::ptrdiff_t elements = 80'000'000; // 3 arrays x 640 MB: far beyond any cache
+  std::ptrdiff_t elements = 80'000'000;  // 3 arrays x 640 MB: far beyond any cache
   int repeats = 10;
-  std::string statistic = "median"; // "median" on a shared machine; "best" is STREAM's choice
+  std::string statistic = "median";  // "median" on a shared machine; "best" is STREAM's choice
 };
 
 std::string out_of_range(const std::string& name, double value, const std::string& allowed) {
@@ -47,8 +47,7 @@ void check_ranges(const Options& options) {
   if (options.elements < 1'000'000) {
     throw std::invalid_argument(out_of_range("elements", options.elements, ">= 1e6"));
   }
-  if (options.repeats < 1)
-    throw std::invalid_argument(out_of_range("repeats", options.repeats, ">= 1"));
+  if (options.repeats < 1) throw std::invalid_argument(out_of_range("repeats", options.repeats, ">= 1"));
   if (options.statistic != "median" && options.statistic != "best") {
     throw std::invalid_argument("--statistic = " + options.statistic + "; allowed: median, best");
   }
@@ -61,8 +60,7 @@ bool parse_options(int argc, char** argv, Options& options) {
   auto add = description.add_options();
   add("help", "this text");
   add("threads", po::value(&options.threads)->default_value(options.threads), "OpenMP threads");
-  add("elements", po::value(&options.elements)->default_value(options.elements),
-      "doubles per array (three arrays)");
+  add("elements", po::value(&options.elements)->default_value(options.elements), "doubles per array (three arrays)");
   add("repeats", po::value(&options.repeats)->default_value(options.repeats), "timed repetitions");
   add("statistic", po::value(&options.statistic)->default_value(options.statistic),
       "median or best of the repetitions");
@@ -77,9 +75,7 @@ bool parse_options(int argc, char** argv, Options& options) {
   return true;
 }
 
-double b_value(std::ptrdiff_t i) {
-  return 1.0 + static_cast<double>(i % 7);
-}
+double b_value(std::ptrdiff_t i) { return 1.0 + static_cast<double>(i % 7); }
 constexpr double c_value = 2.0;
 constexpr double triad_scalar = 3.0;
 
@@ -87,8 +83,7 @@ constexpr double triad_scalar = 3.0;
 // will stream them (static schedule in both), so pages land next to those threads.
 struct Arrays {
   explicit Arrays(std::ptrdiff_t n)
-      : size(n), a(std::make_unique_for_overwrite<double[]>(n)),
-        b(std::make_unique_for_overwrite<double[]>(n)),
+      : size(n), a(std::make_unique_for_overwrite<double[]>(n)), b(std::make_unique_for_overwrite<double[]>(n)),
         c(std::make_unique_for_overwrite<double[]>(n)) {
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -105,8 +100,7 @@ void copy(Arrays& x) {
   double* __restrict a = x.a.get();
   const double* __restrict b = x.b.get();
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < x.size; ++i)
-    a[i] = b[i];
+  for (std::ptrdiff_t i = 0; i < x.size; ++i) a[i] = b[i];
 }
 
 void triad(Arrays& x) {
@@ -114,35 +108,27 @@ void triad(Arrays& x) {
   const double* __restrict b = x.b.get();
   const double* __restrict c = x.c.get();
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < x.size; ++i)
-    a[i] = b[i] + triad_scalar * c[i];
+  for (std::ptrdiff_t i = 0; i < x.size; ++i) a[i] = b[i] + triad_scalar * c[i];
 }
 
 // In place: c = 2 stays 2 (the fixed point), whatever the number of runs.
 void update(Arrays& x) {
   double* __restrict c = x.c.get();
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < x.size; ++i)
-    c[i] = 2.0 * c[i] - c_value;
+  for (std::ptrdiff_t i = 0; i < x.size; ++i) c[i] = 2.0 * c[i] - c_value;
 }
 
-double copy_expected(std::ptrdiff_t i) {
-  return b_value(i);
-}
-double triad_expected(std::ptrdiff_t i) {
-  return b_value(i) + triad_scalar * c_value;
-}
+double copy_expected(std::ptrdiff_t i) { return b_value(i); }
+double triad_expected(std::ptrdiff_t i) { return b_value(i) + triad_scalar * c_value; }
 
-double update_expected(std::ptrdiff_t) {
-  return c_value;
-}
+double update_expected(std::ptrdiff_t) { return c_value; }
 
 struct Kernel {
   std::string name;
   void (*run)(Arrays&);
-  double (*expected)(std::ptrdiff_t); // the written array's element i after the runs
+  double (*expected)(std::ptrdiff_t);  // the written array's element i after the runs
   double bytes_per_element;
-  bool writes_c = false;               // the array written: c (update) or a
+  bool writes_c = false;  // the array written: c (update) or a
 };
 
 // Largest deviation of the written array from expected(i): proves the timed
@@ -158,7 +144,7 @@ double max_deviation(const Arrays& x, const Kernel& kernel) {
 }
 
 std::vector<double> time_kernel(const Kernel& kernel, Arrays& arrays, int repeats) {
-  kernel.run(arrays); // untimed: faults nothing new, but warms TLBs and the thread pool
+  kernel.run(arrays);  // untimed: faults nothing new, but warms TLBs and the thread pool
   std::vector<double> gbs;
   for (int r = 0; r < repeats; ++r) {
     const double start = omp_get_wtime();
@@ -171,8 +157,7 @@ std::vector<double> time_kernel(const Kernel& kernel, Arrays& arrays, int repeat
 
 double pick(std::vector<double> values, const std::string& statistic) {
   std::sort(values.begin(), values.end());
-  if (statistic == "best")
-    return values.back();
+  if (statistic == "best") return values.back();
   const std::size_t half = values.size() / 2;
   return values.size() % 2 ? values[half] : 0.5 * (values[half - 1] + values[half]);
 }
@@ -187,29 +172,26 @@ int run(const Options& options) {
     const std::vector<double> gbs = time_kernel(kernel, arrays, options.repeats);
     const double deviation = max_deviation(arrays, kernel);
     if (deviation != 0.0) {
-      std::cerr << "biofsi_bench_stream: " << kernel.name << " wrote wrong values (max deviation "
-                << deviation << ")\n";
+      std::cerr << "biofsi_bench_stream: " << kernel.name << " wrote wrong values (max deviation " << deviation
+                << ")\n";
       return 1;
     }
     const auto [slowest, fastest] = std::minmax_element(gbs.begin(), gbs.end());
-    std::cout << kernel.name << "," << options.threads << "," << pick(gbs, options.statistic)
-              << "\n";
-    std::cerr << "# " << kernel.name << " threads=" << options.threads << " n=" << options.elements
-              << ": GB/s median " << pick(gbs, "median") << " best " << *fastest << " worst "
-              << *slowest << " over " << gbs.size() << " repetitions (" << kernel.bytes_per_element
-              << " B/element" << (kernel.writes_c ? ", in place" : ", write-allocate not counted")
-              << ")\n";
+    std::cout << kernel.name << "," << options.threads << "," << pick(gbs, options.statistic) << "\n";
+    std::cerr << "# " << kernel.name << " threads=" << options.threads << " n=" << options.elements << ": GB/s median "
+              << pick(gbs, "median") << " best " << *fastest << " worst " << *slowest << " over " << gbs.size()
+              << " repetitions (" << kernel.bytes_per_element << " B/element"
+              << (kernel.writes_c ? ", in place" : ", write-allocate not counted") << ")\n";
   }
   return 0;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   Options options;
   try {
-    if (!parse_options(argc, argv, options))
-      return 0;
+    if (!parse_options(argc, argv, options)) return 0;
   } catch (const std::exception& error) {
     std::cerr << "biofsi_bench_stream: " << error.what() << "\n";
     return 2;

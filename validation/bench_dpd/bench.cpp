@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -39,13 +39,20 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) throw std::invalid_argument("missing value after " + a);
       return argv[++i];
     };
-    if (a == "--out") o.out = value();
-    else if (a == "--steps") o.steps = std::stol(value());
-    else if (a == "--repeats") o.repeats = std::stoi(value());
-    else if (a == "--exponent") o.exponent = std::stod(value());
-    else if (a == "--skin") o.skin = std::stod(value());
-    else if (a == "--threads") o.threads = {std::stoi(value())};
-    else throw std::invalid_argument("unknown argument " + a);
+    if (a == "--out")
+      o.out = value();
+    else if (a == "--steps")
+      o.steps = std::stol(value());
+    else if (a == "--repeats")
+      o.repeats = std::stoi(value());
+    else if (a == "--exponent")
+      o.exponent = std::stod(value());
+    else if (a == "--skin")
+      o.skin = std::stod(value());
+    else if (a == "--threads")
+      o.threads = {std::stoi(value())};
+    else
+      throw std::invalid_argument("unknown argument " + a);
   }
   return o;
 }
@@ -64,8 +71,7 @@ Timing time_steps(biofsi::dpd::Simulation& sim, long steps) {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds();
   sim.run(steps);
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-          cpu_seconds() - c0};
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), cpu_seconds() - c0};
 }
 
 double median(std::vector<double> v) {
@@ -104,9 +110,10 @@ int main(int argc, char** argv) {
     }
     // The CPU-time rate shows what a core delivers when the machine is shared: the wall
     // rate is the benchmark's number.
-    std::fprintf(stderr, "threads %d: median %.3g (min %.3g, max %.3g) particle-steps/s wall; "
-                 "%.3g per CPU-second; %.1f steps per list build\n", threads, median(rate),
-                 *std::min_element(rate.begin(), rate.end()),
+    std::fprintf(stderr,
+                 "threads %d: median %.3g (min %.3g, max %.3g) particle-steps/s wall; "
+                 "%.3g per CPU-second; %.1f steps per list build\n",
+                 threads, median(rate), *std::min_element(rate.begin(), rate.end()),
                  *std::max_element(rate.begin(), rate.end()), median(per_cpu_second),
                  double(o.steps * o.repeats) / (sim.neighbour_list_builds() - builds));
     csv << "biofsi," << sim.particles().size() << ',' << threads << ',' << median(rate) << '\n';

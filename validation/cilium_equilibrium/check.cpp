@@ -44,7 +44,8 @@ void attracts(Summary& summary, CiliumChannel& channel, double delta_eq) {
   const Stopwatch clock;
   channel.steps(steps_of(channel, 20.0));
   const double end = signed_tip_deflection(channel, n);
-  std::printf("  turned back 0.05 rad: delta/L %.7f -> %.7f in 20 viscous times (delta_eq %.7f)\n", start, end, delta_eq);
+  std::printf("  turned back 0.05 rad: delta/L %.7f -> %.7f in 20 viscous times (delta_eq %.7f)\n", start, end,
+              delta_eq);
   const double ratio = (delta_eq - end) / (delta_eq - start);
   summary.info_row("turned back 0.05 rad: gap to delta_eq at the start / L", delta_eq - start);
   // Attracted: the gap shrinks (measured 0.717: the rigid turn is mostly the basal spring's
@@ -66,15 +67,16 @@ void time_stepped(Summary& summary, double delta_eq) {
     delta.push_back(signed_tip_deflection(channel, n));
     highest = std::max(highest, delta.back());
     if (k % 10 == 0) {
-      std::printf("  time-stepping: t = %4d viscous times, delta/L = %.7f, %.0f s\n", 10 * k, delta.back(), clock.seconds());
+      std::printf("  time-stepping: t = %4d viscous times, delta/L = %.7f, %.0f s\n", 10 * k, delta.back(),
+                  clock.seconds());
       std::fflush(stdout);
     }
   }
   const double limit = aitken(delta[69], delta[109], delta[149]);
   summary.info_row("time-stepped delta/L at t = 1000 viscous times", delta[99]);
   summary.info_row("time-stepped delta/L at t = 1500 viscous times", delta.back(), clock.seconds());
-  summary.error_row("time-stepping: highest delta/L above delta_eq (approach from below)", std::max(0.0, highest - delta_eq),
-                    0, std::max(0.0, highest - delta_eq), 1e-7);
+  summary.error_row("time-stepping: highest delta/L above delta_eq (approach from below)",
+                    std::max(0.0, highest - delta_eq), 0, std::max(0.0, highest - delta_eq), 1e-7);
   summary.error_row("Aitken limit of delta(700, 1100, 1500) against delta_eq (relative)", limit, delta_eq,
                     std::abs(limit - delta_eq) / delta_eq, 1e-3);
 }
@@ -87,8 +89,9 @@ int main(int argc, char** argv) {
   const Stopwatch clock;
   const auto solved = biofsi::cilium::solve_equilibrium(channel);
   const double delta_eq = signed_tip_deflection(channel, n);
-  std::printf("cilium_equilibrium: N = %d, h = L/%d: delta_eq/L = %.7f after %zu iterations, %.2f viscous times, %.1f s\n",
-              n, coarsest, delta_eq, solved.history.size(), solved.fluid_time, clock.seconds());
+  std::printf(
+      "cilium_equilibrium: N = %d, h = L/%d: delta_eq/L = %.7f after %zu iterations, %.2f viscous times, %.1f s\n", n,
+      coarsest, delta_eq, solved.history.size(), solved.fluid_time, clock.seconds());
   summary.info_row("steady solve: delta_eq/L", delta_eq, clock.seconds());
   summary.error_row("steady solve converged (1 = yes)", solved.converged, 1, solved.converged ? 0 : 1, 0);
   attracts(summary, channel, delta_eq);

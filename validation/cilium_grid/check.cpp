@@ -13,11 +13,10 @@
 // only from N = 60 on; below it h = dx, so every coarser grid has a different, thicker
 // diffuse cilium (drag ~ 1/ln(L/h)): a series of different problems, not a convergence
 // series (the thesis-rule rows of the full run, `make validate`: delta/L = 0.1103 (N = 10, where
-// h = dx = L/10 too), 0.1114, 0.1121, 0.1129 at N = 15, 20, 30: it grows as h shrinks). The checked series therefore holds
-// h fixed in L, h = L/10 (1, 1.5, 2, 3 cells at N = 10, 15, 20, 30;
-// Resolution::min_delta_width), the diffuse cilium the coarsest grid can carry, so that each
-// grid discretises the same problem; the full run adds the thesis rule on the finer grids
-// and reports how far the width moves delta.
+// h = dx = L/10 too), 0.1114, 0.1121, 0.1129 at N = 15, 20, 30: it grows as h shrinks). The checked series therefore
+// holds h fixed in L, h = L/10 (1, 1.5, 2, 3 cells at N = 10, 15, 20, 30; Resolution::min_delta_width), the diffuse
+// cilium the coarsest grid can carry, so that each grid discretises the same problem; the full run adds the thesis rule
+// on the finer grids and reports how far the width moves delta.
 //
 // Two parts.
 // 1. The transient: the cilium relaxes to its equilibrium on the time scale
@@ -70,8 +69,8 @@ struct GridRun {
   double h = 1;  // delta width, cells
   double tau = 0, seconds = 0, ib_fraction = 0;
   long steps = 0, cells = 0;
-  std::vector<double> t, deflection;  // t in viscous times, delta / L
-  Eigen::Matrix3Xd profile;           // final positions / L, base at the origin
+  std::vector<double> t, deflection;     // t in viscous times, delta / L
+  Eigen::Matrix3Xd profile;              // final positions / L, base at the origin
   double max_stretch = 0, end_rate = 0;  // end_rate: d(delta/L)/d(t/t_v) over the last 10 %
   // delta/L at exactly the window's end: the last sample is up to one step past it, which at
   // end_rate is ~1e-4 of delta, the size of the grid-to-grid change with h fixed.
@@ -112,15 +111,15 @@ GridRun run_grid(int n, double viscous_times, int samples, double min_delta_widt
   g.at_window = g.deflection[k] - g.end_rate * (g.t[k] - viscous_times);
   std::printf("  N = %2d  h = %.2f cells  tau = %.3f  %ld cells x %ld steps: delta/L = %.5f at t = %.2f t_v, "
               "d(delta/L)/d(t/t_v) = %.2e, max stretch %.2e, IB/fluid time %.2f, %.1f s\n",
-              n, g.h, g.tau, g.cells, g.steps, g.at_window, viscous_times, g.end_rate,
-              g.max_stretch, g.ib_fraction, g.seconds);
+              n, g.h, g.tau, g.cells, g.steps, g.at_window, viscous_times, g.end_rate, g.max_stretch, g.ib_fraction,
+              g.seconds);
   std::fflush(stdout);
   return g;
 }
 
 struct EquilibriumRun {
   int n = 0;
-  double deflection = 0;  // delta / L
+  double deflection = 0;               // delta / L
   double seconds = 0, fluid_time = 0;  // viscous times
   int iterations = 0;
   bool converged = false;
@@ -221,8 +220,10 @@ void report_series(Summary& summary, const std::string& what, const std::vector<
     largest_change = std::max(largest_change, change);
     const std::string tag = what + " N=" + std::to_string(ns[k - 1]) + "->" + std::to_string(ns[k]);
     // Converging: the change shrinks grid by grid; the last one is the grid-independence number.
-    if (k + 1 < ns.size()) summary.info_row("relative change of " + tag, change);
-    else summary.error_row("relative change of " + tag, delta[k], delta[k - 1], change, 0.05);
+    if (k + 1 < ns.size())
+      summary.info_row("relative change of " + tag, change);
+    else
+      summary.error_row("relative change of " + tag, delta[k], delta[k - 1], change, 0.05);
   }
   if (ns.size() < 3) return;
   const std::size_t m = ns.size();
@@ -235,8 +236,8 @@ void report_series(Summary& summary, const std::string& what, const std::vector<
   // to ~1e-4 (measured at 1 viscous time: 3.1e-4 then 2.3e-5 at N = 10, 15, 20), where the sign of the change
   // is set by the O(ds^2) filament and tau-dependent terms and an order is not defined.
   if (largest_change < 1e-3) {
-    summary.error_row("largest relative change of " + what + " between grids (converged below 1e-3)", largest_change,
-                      0, largest_change, 1e-3);
+    summary.error_row("largest relative change of " + what + " between grids (converged below 1e-3)", largest_change, 0,
+                      largest_change, 1e-3);
     summary.info_row("observed order of " + what + " (last three grids; changes below 1e-3)", rich.order);
   } else {
     summary.order_row("observed order of " + what + " (last three grids)", rich.order, 0.5);
@@ -278,9 +279,9 @@ int main(int argc, char** argv) {
   std::vector<EquilibriumRun> equilibria;
   std::vector<double> delta_eq;
   for (int n : equilibrium_grids) {
-    equilibria.push_back(
-        run_equilibrium(n, fixed_delta_width, 1.0, equilibria.empty() ? Eigen::Matrix3Xd() : equilibria.back().profile,
-                        !summary.quick()));
+    equilibria.push_back(run_equilibrium(n, fixed_delta_width, 1.0,
+                                         equilibria.empty() ? Eigen::Matrix3Xd() : equilibria.back().profile,
+                                         !summary.quick()));
     const auto& e = equilibria.back();
     delta_eq.push_back(e.deflection);
     const std::string tag = "N=" + std::to_string(n) + " h=L/10";
@@ -300,8 +301,7 @@ int main(int argc, char** argv) {
       const GridRun g = run_grid(grids[k], window, 400, 0.0);
       const std::string tag = "N=" + std::to_string(g.n) + " h=dx (thesis rule)";
       summary.info_row("tip deflection delta/L at t_end " + tag, g.at_window, g.seconds);
-      summary.info_row("delta change against h=L/10 " + tag,
-                       (g.at_window - runs[k].at_window) / runs[k].at_window);
+      summary.info_row("delta change against h=L/10 " + tag, (g.at_window - runs[k].at_window) / runs[k].at_window);
     }
   // And what the delta width does to the equilibrium (the thinner IB cilium feels less drag,
   // ~1/ln(L/h)): the thesis rule on N = 15 and 20 against h = L/10 on the same grid.

@@ -79,7 +79,8 @@ public:
 
   void add(const std::string& case_name, double tau, const std::string& quantity, double value, double seconds) {
     entries_.push_back({case_name, tau, quantity, value, seconds});
-    std::printf("  %-22s tau = %5.2f  %-34s %.7g  (%.1f s)\n", case_name.c_str(), tau, quantity.c_str(), value, seconds);
+    std::printf("  %-22s tau = %5.2f  %-34s %.7g  (%.1f s)\n", case_name.c_str(), tau, quantity.c_str(), value,
+                seconds);
     std::fflush(stdout);
   }
 
@@ -179,7 +180,8 @@ void baseline_part(TauStudy& study, int n, const std::filesystem::path& out, boo
     const auto archived = biofsi::validation::archived_baseline(n) / "summary.csv";
     if (tau == kReferenceTau && std::filesystem::exists(archived)) {
       const auto values = biofsi::validation::read_summary(archived);
-      for (const auto& row : kBaselineRows) study.add(name, tau, row.quantity, values.at(row.quantity), values.at("wall_seconds"));
+      for (const auto& row : kBaselineRows)
+        study.add(name, tau, row.quantity, values.at(row.quantity), values.at("wall_seconds"));
       study.add(name, tau, "periods", values.at("periods"), values.at("wall_seconds"));
       continue;
     }
@@ -191,7 +193,8 @@ void baseline_part(TauStudy& study, int n, const std::filesystem::path& out, boo
     const auto dir = out / "cilium_tau" / (name + "_tau" + std::to_string(int(tau)));
     std::filesystem::create_directories(dir);
     const auto result = cilium::run_study(cilium::PhysicalParameters{}, r, control, dir);
-    for (const auto& row : kBaselineRows) study.add(name, tau, row.quantity, result.values.at(row.quantity), result.seconds);
+    for (const auto& row : kBaselineRows)
+      study.add(name, tau, row.quantity, result.values.at(row.quantity), result.seconds);
     study.add(name, tau, "periods", result.periods, result.seconds);
   }
   study.largest_tau(name, kBaselineRows, study.baseline_taus(), true);

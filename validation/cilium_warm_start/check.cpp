@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "cilium/study.hpp"
 #include "archived_run.hpp"
+#include "cilium/study.hpp"
 #include "summary.hpp"
 
 namespace {
@@ -30,8 +30,8 @@ namespace cilium = biofsi::cilium;
 using biofsi::validation::Summary;
 
 const double kPeriodicTolerance = biofsi::validation::archived_run_control().periodic_tolerance;
-const char* const kRows[] = {"max_tip_deflection_over_L", "min_tip_deflection_over_L", "mean_height_over_L",
-                             "phase_lag_tip_deflection_deg", "wss_decrease_percent", "max_basal_angle_deg"};
+const char* const kRows[] = {"max_tip_deflection_over_L",    "min_tip_deflection_over_L", "mean_height_over_L",
+                             "phase_lag_tip_deflection_deg", "wss_decrease_percent",      "max_basal_angle_deg"};
 
 cilium::StudyResult run(int n, const std::filesystem::path& dir, std::optional<cilium::StudyControl::WarmStart> from) {
   cilium::Resolution r;
@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     cilium::Resolution source;
     source.cells_per_length = previous;
     source.tau = 2.0;
-    const auto warm = run(n, level_dir(out, n), cilium::StudyControl::WarmStart{source, level_dir(out, previous) / "checkpoint"});
+    const auto warm =
+        run(n, level_dir(out, n), cilium::StudyControl::WarmStart{source, level_dir(out, previous) / "checkpoint"});
     compare(summary, n, warm);
     previous = n;
   }

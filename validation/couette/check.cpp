@@ -31,9 +31,8 @@ int main(int argc, char** argv) {
       fluid.initialize_uniform(1.0, {0, 0, 0});
       validation::run_to_steady(fluid, 0, 0, 1e-13, 2000000, 1000);
       const bool halfway = type == boundary::Type::bounce_back;
-      const double err = validation::relative_l2(fluid, 0, 0, [&](int z) {
-        return halfway ? U * (z + 0.5) / H : U * z / (H - 1.0);
-      });
+      const double err =
+          validation::relative_l2(fluid, 0, 0, [&](int z) { return halfway ? U * (z + 0.5) / H : U * z / (H - 1.0); });
       const std::string name = boundary::to_string(type) + " " + lbm::to_string(model);
       summary.error_row("L2(u) " + name, err, 0.0, err, 1e-6, clock.seconds());
       // Shear stress sigma_xz = rho nu du/dz is uniform: check it mid-channel.

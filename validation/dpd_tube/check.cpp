@@ -67,15 +67,14 @@ int main(int argc, char** argv) {
   // Quick: R = 5 r_c (~2000 particles); full: the thesis vessel, D = 14 (~6000 particles).
   // The slowest transient decays in R^2 / (5.78 nu), nu = eta / n ~ 0.55: 8 (quick) and 15
   // (full) time units, well inside the warm-up.
-  const TubeSize size = summary.quick() ? TubeSize{5.0, 6.0, 0.08, 60.0, 6, 25.0}
-                                        : TubeSize{7.0, 10.0, 0.04, 100.0, 6, 50.0};
+  const TubeSize size =
+      summary.quick() ? TubeSize{5.0, 6.0, 0.08, 60.0, 6, 25.0} : TubeSize{7.0, 10.0, 0.04, 100.0, 6, 50.0};
   const double rc = 1.0, n = 3.0, R = size.radius;
   bv::Stopwatch clock;
 
   // The reference viscosity, measured without walls.
   const ViscosityMeasurement rpf = reverse_poiseuille_viscosity(thesis_fluid(1), {});
-  std::printf("reverse Poiseuille: eta = %.4f +- %.4f (%.1f s)\n", rpf.eta.mean, rpf.eta.error,
-              rpf.seconds);
+  std::printf("reverse Poiseuille: eta = %.4f +- %.4f (%.1f s)\n", rpf.eta.mean, rpf.eta.error, rpf.seconds);
 
   // Tube along x through the centre of the box's y-z section; y and z are bounded.
   const double side = 2.0 * (R + rc) + 0.5;
@@ -131,15 +130,13 @@ int main(int argc, char** argv) {
 
   for (int k = 0; k < bins; ++k)
     std::printf("r %5.3f  u %8.5f  exact %8.5f  n %6.3f\n", whole.centre(k), u[k],
-                fluid_density * size.force * (R * R - whole.centre(k) * whole.centre(k)) /
-                    (4.0 * rpf.eta.mean),
+                fluid_density * size.force * (R * R - whole.centre(k) * whole.centre(k)) / (4.0 * rpf.eta.mean),
                 density[k]);
-  std::printf("eta tube %.4f +- %.4f, slip u(R)/u(0) %.4f +- %.4f, n bulk %.3f, kBT %.5f +- %.5f\n",
-              eta_tube, eta_tube_error, slip.mean, slip.error, bulk, t.mean, t.error);
+  std::printf("eta tube %.4f +- %.4f, slip u(R)/u(0) %.4f +- %.4f, n bulk %.3f, kBT %.5f +- %.5f\n", eta_tube,
+              eta_tube_error, slip.mean, slip.error, bulk, t.mean, t.error);
 
   summary.info_row("eta reverse Poiseuille (reference)", rpf.eta.mean, rpf.seconds);
-  summary.error_row("u(r) vs n g (R^2-r^2)/(4 eta) (rel L2)", profile_error, 0.0, profile_error,
-                    0.10, clock.seconds());
+  summary.error_row("u(r) vs n g (R^2-r^2)/(4 eta) (rel L2)", profile_error, 0.0, profile_error, 0.10, clock.seconds());
   summary.error_row("slip velocity u(R)/u(0)", slip.mean, 0.0, std::abs(slip.mean), 0.10);
   summary.info_row("slip velocity standard error (blocks)", slip.error);
   summary.error_row("eta from tube curvature (rel)", eta_tube, rpf.eta.mean,

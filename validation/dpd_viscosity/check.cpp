@@ -47,24 +47,21 @@ int main(int argc, char** argv) {
     fluid.pairs = InteractionTable(1, 25.0, gamma);
     fluid.seed = 1000 + static_cast<std::uint64_t>(gamma * 4);
     const ViscosityMeasurement m = reverse_poiseuille_viscosity(fluid, setup);
-    const double fan = fan_viscosity(fluid.weight_exponent, gamma, setup.density, fluid.kBT,
-                                     fluid.cutoff, fluid.mass);
+    const double fan = fan_viscosity(fluid.weight_exponent, gamma, setup.density, fluid.kBT, fluid.cutoff, fluid.mass);
     char tag[32];
     std::snprintf(tag, sizeof tag, "gamma=%.2f ", gamma);
     std::printf("gamma %.2f: eta = %.4f +- %.4f (fitted 1 r_c from the reversals %.4f +- %.4f; "
                 "Fan %.4f), kBT = %.5f +- %.5f, u_max %.3f, rms fit residual %.4f u_max, %.1f s\n",
-                gamma, m.eta.mean, m.eta.error, m.eta_away_from_reversals.mean,
-                m.eta_away_from_reversals.error, fan, m.temperature.mean, m.temperature.error,
-                m.u_max, m.residual, m.seconds);
+                gamma, m.eta.mean, m.eta.error, m.eta_away_from_reversals.mean, m.eta_away_from_reversals.error, fan,
+                m.temperature.mean, m.temperature.error, m.u_max, m.residual, m.seconds);
     const std::string t = tag;
     summary.info_row(t + "eta measured", m.eta.mean, m.seconds);
     summary.info_row(t + "eta standard error (blocks)", m.eta.error);
     summary.info_row(t + "eta fitted 1 r_c from reversals", m.eta_away_from_reversals.mean);
-    summary.error_row(t + "eta vs Fan et al. (rel)", m.eta.mean, fan, std::abs(m.eta.mean - fan) / fan,
-                      0.25);
+    summary.error_row(t + "eta vs Fan et al. (rel)", m.eta.mean, fan, std::abs(m.eta.mean - fan) / fan, 0.25);
     summary.error_row(t + "parabola rms residual / u_max", m.residual, 0.0, m.residual, 0.05);
-    summary.error_row(t + "kBT (peculiar)", m.temperature.mean, fluid.kBT,
-                      std::abs(m.temperature.mean - fluid.kBT), 3.0 * m.temperature.error + 0.01);
+    summary.error_row(t + "kBT (peculiar)", m.temperature.mean, fluid.kBT, std::abs(m.temperature.mean - fluid.kBT),
+                      3.0 * m.temperature.error + 0.01);
     summary.info_row(t + "kBT standard error (blocks)", m.temperature.error);
   }
   return summary.finish();

@@ -18,8 +18,7 @@ inline void bounce_back_plates(flow::FluidSetup& s) {
 // Steps until the u_x profile at (x, y) changes by less than `tolerance`
 // (max relative change over `check_every` steps) or `max_steps` is reached.
 // Returns the number of steps taken.
-inline long run_to_steady(flow::Fluid& fluid, int x, int y, double tolerance, long max_steps,
-                          long check_every = 500) {
+inline long run_to_steady(flow::Fluid& fluid, int x, int y, double tolerance, long max_steps, long check_every = 500) {
   const int nz = fluid.extent().nz;
   auto profile = [&] {
     std::vector<double> u(nz);
@@ -43,8 +42,7 @@ inline long run_to_steady(flow::Fluid& fluid, int x, int y, double tolerance, lo
 }
 
 // Relative L2 error of the u_x profile along z against an exact profile.
-inline double relative_l2(const flow::Fluid& fluid, int x, int y,
-                          const std::function<double(int)>& exact) {
+inline double relative_l2(const flow::Fluid& fluid, int x, int y, const std::function<double(int)>& exact) {
   double num = 0, den = 0;
   for (int z = 0; z < fluid.extent().nz; ++z) {
     const double d = fluid.moments(x, y, z).u[0] - exact(z);

@@ -22,35 +22,31 @@ int main(int argc, char** argv) {
   std::vector<std::string> cases(argv + 2, argv + argc);
   if (cases.empty())
     for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.path().extension() == ".csv" && e.path().stem() != "summary")
-        cases.push_back(e.path().stem().string());
+      if (e.path().extension() == ".csv" && e.path().stem() != "summary") cases.push_back(e.path().stem().string());
   std::ofstream out(dir / "summary.csv");
   out << "case,quantity,value,reference,error,tolerance,order,wall_seconds,status\n";
   int passed = 0, failed = 0, info = 0, rows = 0;
-  std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", "case", "quantity", "value",
-              "reference", "error", "tolerance", "order", "wall[s]", "status");
+  std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", "case", "quantity", "value", "reference", "error",
+              "tolerance", "order", "wall[s]", "status");
   for (const auto& c : cases) {
     const auto path = dir / (c + ".csv");
     if (!std::filesystem::exists(path)) {
-      std::printf("%-22s %-44s %s\n", c.c_str(), "(no result file: the case did not finish)",
-                  "FAIL");
+      std::printf("%-22s %-44s %s\n", c.c_str(), "(no result file: the case did not finish)", "FAIL");
       ++failed;
       continue;
     }
     io::CSVReader<9, io::trim_chars<' '>, io::no_quote_escape<','>> in(path.string());
-    in.read_header(io::ignore_extra_column, "case", "quantity", "value", "reference", "error",
-                   "tolerance", "order", "wall_seconds", "status");
+    in.read_header(io::ignore_extra_column, "case", "quantity", "value", "reference", "error", "tolerance", "order",
+                   "wall_seconds", "status");
     std::string k, q, v, r, e, t, o, w, s;
     while (in.read_row(k, q, v, r, e, t, o, w, s)) {
-      out << k << ',' << q << ',' << v << ',' << r << ',' << e << ',' << t << ',' << o << ','
-          << w << ',' << s << '\n';
-      std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", k.c_str(), q.c_str(),
-                  v.c_str(), r.c_str(), e.c_str(), t.c_str(), o.c_str(), w.c_str(), s.c_str());
+      out << k << ',' << q << ',' << v << ',' << r << ',' << e << ',' << t << ',' << o << ',' << w << ',' << s << '\n';
+      std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", k.c_str(), q.c_str(), v.c_str(), r.c_str(), e.c_str(),
+                  t.c_str(), o.c_str(), w.c_str(), s.c_str());
       ++rows;
       const auto status = biofsi::validation::parse_status(s);
       if (!status) {
-        std::printf("%-22s %-44s %s\n", k.c_str(), "(status above is not PASS, FAIL or INFO)",
-                    "FAIL");
+        std::printf("%-22s %-44s %s\n", k.c_str(), "(status above is not PASS, FAIL or INFO)", "FAIL");
         ++failed;
       } else if (*status == biofsi::validation::Status::pass) {
         ++passed;

@@ -27,9 +27,12 @@ Options parse_options(int argc, char** argv) {
 
 const char* status_name(Status s) {
   switch (s) {
-    case Status::pass: return "PASS";
-    case Status::fail: return "FAIL";
-    case Status::info: return "INFO";
+  case Status::pass:
+    return "PASS";
+  case Status::fail:
+    return "FAIL";
+  case Status::info:
+    return "INFO";
   }
   return "FAIL";
 }
@@ -44,15 +47,14 @@ std::optional<Status> parse_status(const std::string& word) {
 Summary::Summary(std::string case_name, Options options)
     : case_name_(std::move(case_name)), options_(std::move(options)) {}
 
-void Summary::error_row(const std::string& quantity, double value, double reference,
-                        double error, double tolerance, double wall_seconds) {
+void Summary::error_row(const std::string& quantity, double value, double reference, double error, double tolerance,
+                        double wall_seconds) {
   Row r{quantity, value, reference, error, tolerance, NAN, wall_seconds, Status::fail};
   if (std::isfinite(error) && error <= tolerance) r.status = Status::pass;
   rows_.push_back(r);
 }
 
-void Summary::order_row(const std::string& quantity, double order, double threshold,
-                        double wall_seconds) {
+void Summary::order_row(const std::string& quantity, double order, double threshold, double wall_seconds) {
   Row r{quantity, order, threshold, NAN, threshold, order, wall_seconds, Status::fail};
   if (std::isfinite(order) && order >= threshold) r.status = Status::pass;
   rows_.push_back(r);
@@ -62,8 +64,8 @@ void Summary::info_row(const std::string& quantity, double value, double wall_se
   rows_.push_back(Row{quantity, value, NAN, NAN, NAN, NAN, wall_seconds, Status::info});
 }
 
-void Summary::info_error_row(const std::string& quantity, double value, double reference,
-                             double error, double wall_seconds) {
+void Summary::info_error_row(const std::string& quantity, double value, double reference, double error,
+                             double wall_seconds) {
   rows_.push_back(Row{quantity, value, reference, error, NAN, NAN, wall_seconds, Status::info});
 }
 
@@ -89,21 +91,19 @@ int Summary::finish() const {
   int count[3] = {0, 0, 0};  // indexed by Status
   for (const auto& r : rows_) {
     csv << case_name_ << ',' << csv_field(r.quantity) << ',' << num(r.value) << ',' << num(r.reference) << ','
-        << num(r.error) << ',' << num(r.tolerance) << ',' << num(r.order) << ','
-        << num(r.wall_seconds) << ',' << status_name(r.status) << '\n';
+        << num(r.error) << ',' << num(r.tolerance) << ',' << num(r.order) << ',' << num(r.wall_seconds) << ','
+        << status_name(r.status) << '\n';
     ++count[static_cast<int>(r.status)];
   }
-  std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", "case", "quantity", "value",
-              "reference", "error", "tolerance", "order", "wall[s]", "status");
+  std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", "case", "quantity", "value", "reference", "error",
+              "tolerance", "order", "wall[s]", "status");
   for (const auto& r : rows_)
-    std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", case_name_.c_str(),
-                r.quantity.c_str(), num(r.value).c_str(), num(r.reference).c_str(),
-                num(r.error).c_str(), num(r.tolerance).c_str(), num(r.order).c_str(),
-                num(r.wall_seconds).c_str(), status_name(r.status));
+    std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", case_name_.c_str(), r.quantity.c_str(),
+                num(r.value).c_str(), num(r.reference).c_str(), num(r.error).c_str(), num(r.tolerance).c_str(),
+                num(r.order).c_str(), num(r.wall_seconds).c_str(), status_name(r.status));
   const int failed = count[static_cast<int>(Status::fail)];
-  std::printf("\n%s: %d pass, %d fail, %d info -> %s\n", case_name_.c_str(),
-              count[static_cast<int>(Status::pass)], failed, count[static_cast<int>(Status::info)],
-              path.c_str());
+  std::printf("\n%s: %d pass, %d fail, %d info -> %s\n", case_name_.c_str(), count[static_cast<int>(Status::pass)],
+              failed, count[static_cast<int>(Status::info)], path.c_str());
   return failed ? 1 : 0;
 }
 

@@ -52,11 +52,10 @@ public:
   bool quick() const { return options_.quick; }
 
   // An error row: passes when error <= tolerance.
-  void error_row(const std::string& quantity, double value, double reference, double error,
-                 double tolerance, double wall_seconds = NAN);
-  // A convergence row: passes when the observed order >= the threshold.
-  void order_row(const std::string& quantity, double order, double threshold,
+  void error_row(const std::string& quantity, double value, double reference, double error, double tolerance,
                  double wall_seconds = NAN);
+  // A convergence row: passes when the observed order >= the threshold.
+  void order_row(const std::string& quantity, double order, double threshold, double wall_seconds = NAN);
   // An informative row (a measured number with no pass/fail meaning): INFO.
   void info_row(const std::string& quantity, double value, double wall_seconds = NAN);
   // An informative error: a measured deviation from a reference that no tolerance
@@ -83,9 +82,7 @@ double observed_order(const std::vector<double>& h, const std::vector<double>& e
 class Stopwatch {
 public:
   Stopwatch() : start_(std::chrono::steady_clock::now()) {}
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
 private:
   std::chrono::steady_clock::time_point start_;

@@ -50,8 +50,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <stdexcept>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,16 +86,13 @@ std::string reference_path() {
 }
 
 std::vector<Experiment> read_mills2004() {
-  io::CSVReader<7, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow,
-                io::single_line_comment<'#'>>
+  io::CSVReader<7, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow, io::single_line_comment<'#'>>
       in(reference_path());
-  in.read_header(io::ignore_no_column, "force_pN", "axial_mean_um", "axial_low_um",
-                 "axial_high_um", "transverse_mean_um", "transverse_low_um",
-                 "transverse_high_um");
+  in.read_header(io::ignore_no_column, "force_pN", "axial_mean_um", "axial_low_um", "axial_high_um",
+                 "transverse_mean_um", "transverse_low_um", "transverse_high_um");
   std::vector<Experiment> rows;
   Experiment e{};
-  while (in.read_row(e.force_pN, e.axial, e.axial_low, e.axial_high, e.transverse,
-                     e.transverse_low, e.transverse_high))
+  while (in.read_row(e.force_pN, e.axial, e.axial_low, e.axial_high, e.transverse, e.transverse_low, e.transverse_high))
     rows.push_back(e);
   return rows;
 }
@@ -195,11 +192,10 @@ StretchResult stretch(const Membrane& membrane, const Tweezers& beads, double F,
   return r;
 }
 
-void report_row(bv::Summary& summary, const std::string& tag, const StretchResult& r,
-                const Experiment& e) {
+void report_row(bv::Summary& summary, const std::string& tag, const StretchResult& r, const Experiment& e) {
   const double tolerance = 0.15;
-  summary.error_row(tag + "D_A (um) vs Mills 2004, rel", r.d.axial, e.axial,
-                    std::abs(r.d.axial - e.axial) / e.axial, tolerance, r.seconds);
+  summary.error_row(tag + "D_A (um) vs Mills 2004, rel", r.d.axial, e.axial, std::abs(r.d.axial - e.axial) / e.axial,
+                    tolerance, r.seconds);
   // D_T is reported, not held to the tolerance: the model's transverse diameter is
   // 10-20 % above the Mills mean at 16-88 pN at mesh levels 3 and 4, with every
   // variation tried moving it < 3 % (a known, open gap: see the header); D_A above stays a
@@ -215,8 +211,8 @@ void report_row(bv::Summary& summary, const std::string& tag, const StretchResul
   std::printf("%s D_A %.3f (exp %.2f [%.2f, %.2f])  D_T %.3f (exp %.2f [%.2f, %.2f])  dA %.2e dV %.2e "
               "max l/lmax %.3f  FIRE %ld steps |F|max %.2e  %.2f s\n",
               tag.c_str(), r.d.axial, e.axial, e.axial_low, e.axial_high, r.d.transverse, e.transverse,
-              e.transverse_low, e.transverse_high, r.area_change, r.volume_change, r.largest_extension,
-              r.fire.steps, r.fire.max_force, r.seconds);
+              e.transverse_low, e.transverse_high, r.area_change, r.volume_change, r.largest_extension, r.fire.steps,
+              r.fire.max_force, r.seconds);
 }
 
 // Returns the diameters at the last force.
@@ -279,8 +275,13 @@ void relaxed_cell_test(bv::Summary& summary, int level) {
   const double area = std::abs(surface_area(x, mesh) / A0 - 1.0);
   const double volume = std::abs(enclosed_volume(x, mesh) / V0 - 1.0);
   const Eigen::Vector3d centre = x.rowwise().mean();
-  const double rms = std::sqrt((x.colwise() - centre).colwise().norm().array().
-                               unaryExpr([&](double r_) { return (r_ - radius) * (r_ - radius); }).mean()) / radius;
+  const double rms = std::sqrt((x.colwise() - centre)
+                                   .colwise()
+                                   .norm()
+                                   .array()
+                                   .unaryExpr([&](double r_) { return (r_ - radius) * (r_ - radius); })
+                                   .mean()) /
+                     radius;
   std::printf("relaxed cell: level %d, initial dA %.3e dV %.3e, largest %.3e %.3e, final %.3e %.3e, "
               "rms radius dev %.3e, %ld FIRE steps, %.2f s\n",
               level, initial_area, initial_volume, largest_area, largest_volume, area, volume, rms, r.steps,
@@ -292,8 +293,8 @@ void relaxed_cell_test(bv::Summary& summary, int level) {
   summary.error_row("relaxed cell: final |A/A0 - 1|", area, 0.0, area, 1e-5);
   summary.error_row("relaxed cell: final |V/V0 - 1|", volume, 0.0, volume, 1e-5);
   summary.error_row("relaxed cell: rms radius deviation / R", rms, 0.0, rms, 1e-4);
-  summary.error_row("relaxed cell: FIRE converged (0 = yes)", r.converged ? 0.0 : 1.0, 0.0,
-                    r.converged ? 0.0 : 1.0, 0.0, clock.seconds());
+  summary.error_row("relaxed cell: FIRE converged (0 = yes)", r.converged ? 0.0 : 1.0, 0.0, r.converged ? 0.0 : 1.0,
+                    0.0, clock.seconds());
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ FilamentParameters rope(int segments, double bending, double stretching, double 
   p.stretching = stretching;
   p.excess_linear_density = pc::density;
   p.base = BaseCondition::Hinged;
-  p.base_normal = -Eigen::Vector3d::UnitZ(); // hanging down
+  p.base_normal = -Eigen::Vector3d::UnitZ();  // hanging down
   p.reference_direction = Eigen::Vector3d::UnitX();
   p.substep_safety = safety;
   return p;
@@ -64,16 +64,16 @@ FilamentParameters rope(int segments, double bending, double stretching, double 
 
 Filament released(const FilamentParameters& p, double theta) {
   const Eigen::Vector3d direction(std::sin(theta), 0.0, -std::cos(theta));
-  Filament f(p, biofsi::structure::prestretched_configuration(
-                    p, direction, pc::density * pc::gravity * std::cos(theta)));
+  Filament f(p,
+             biofsi::structure::prestretched_configuration(p, direction, pc::density * pc::gravity * std::cos(theta)));
   f.set_uniform_external_force_density(Eigen::Vector3d(0.0, 0.0, -pc::density * pc::gravity));
   return f;
 }
 
 struct TipRun {
   int segments = 0;
-  std::vector<double> x; // tip x at the sample times
-  double error = 0.0;    // max |x - x_an| / (theta L)
+  std::vector<double> x;  // tip x at the sample times
+  double error = 0.0;     // max |x - x_an| / (theta L)
   double max_stretch = 0.0;
   double seconds = 0.0;
 };
@@ -85,8 +85,7 @@ TipRun small_swing(int segments, double stretching, double safety, const std::ve
   run.segments = segments;
   Filament f = released(rope(segments, 0.0, stretching, safety), pc::small_angle);
   for (std::size_t k = 0; k < times.size(); ++k) {
-    if (k > 0)
-      f.advance(times[k] - times[k - 1]);
+    if (k > 0) f.advance(times[k] - times[k - 1]);
     const double x = f.positions()(0, segments);
     run.x.push_back(x);
     run.error = std::max(run.error, std::abs(x - analytic[k]));
@@ -97,12 +96,11 @@ TipRun small_swing(int segments, double stretching, double safety, const std::ve
   return run;
 }
 
-void write_tip_csv(const std::string& path, const std::vector<double>& times,
-                   const std::vector<double>& analytic, const std::vector<TipRun>& runs) {
+void write_tip_csv(const std::string& path, const std::vector<double>& times, const std::vector<double>& analytic,
+                   const std::vector<TipRun>& runs) {
   std::ofstream csv(path);
   csv << "t,analytic";
-  for (const auto& r : runs)
-    csv << ",N_b=" << r.segments;
+  for (const auto& r : runs) csv << ",N_b=" << r.segments;
   csv << '\n';
   char buf[32];
   for (std::size_t k = 0; k < times.size(); ++k) {
@@ -118,19 +116,16 @@ void write_tip_csv(const std::string& path, const std::vector<double>& times,
 }
 
 // The committed reference file must hold the series this build computes.
-double reference_file_deviation(const std::vector<double>& times,
-                                const std::vector<double>& analytic) {
-  const std::string path =
-      std::string(BIOFSI_SOURCE_DIR) + "/reference-data/pendulum_tip_series.csv";
+double reference_file_deviation(const std::vector<double>& times, const std::vector<double>& analytic) {
+  const std::string path = std::string(BIOFSI_SOURCE_DIR) + "/reference-data/pendulum_tip_series.csv";
   io::CSVReader<2, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow,
                 io::single_line_comment<'#'>>
-      in(path); // the '# source: ...' line is a comment
+      in(path);  // the '# source: ...' line is a comment
   in.read_header(io::ignore_extra_column, "t", "x_tip");
   double t = 0.0, x = 0.0, deviation = 0.0;
   std::size_t k = 0;
   while (in.read_row(t, x)) {
-    if (k >= times.size() || std::abs(t - times[k]) > 1e-9)
-      return INFINITY;
+    if (k >= times.size() || std::abs(t - times[k]) > 1e-9) return INFINITY;
     deviation = std::max(deviation, std::abs(x - analytic[k]));
     ++k;
   }
@@ -141,12 +136,10 @@ void compare_with_series(Summary& summary) {
   const HangingChainSeries series(pc::length, pc::gravity, pc::small_angle);
   const std::vector<double> times = pc::sample_times(series.first_period());
   std::vector<double> analytic;
-  for (double t : times)
-    analytic.push_back(series.tip_displacement(t));
+  for (double t : times) analytic.push_back(series.tip_displacement(t));
   summary.info_row("series terms (eq. 96, to 1e-12 theta L)", static_cast<double>(series.terms()));
   summary.info_row("stretching K_s", pc::stretching);
-  summary.error_row("reference-data file vs series (max dev/amplitude)",
-                    reference_file_deviation(times, analytic), 0.0,
+  summary.error_row("reference-data file vs series (max dev/amplitude)", reference_file_deviation(times, analytic), 0.0,
                     reference_file_deviation(times, analytic), 1e-9);
 
   const std::vector<int> resolutions =
@@ -165,36 +158,33 @@ void compare_with_series(Summary& summary) {
       summary.info_row("tip x max error/amplitude" + tag, r.error, r.seconds);
     summary.error_row("max stretch ratio" + tag, r.max_stretch, 0.0, r.max_stretch, 5e-3);
   }
-  summary.order_row("tip x error order in ds (kinked signal, >= 0.6)",
-                    biofsi::validation::observed_order(h, errors), 0.6);
+  summary.order_row("tip x error order in ds (kinked signal, >= 0.6)", biofsi::validation::observed_order(h, errors),
+                    0.6);
 
   // The spatial error must dominate: halving the sub-step or a 10x stiffer rope changes
   // the tip history far less than the error at that resolution.
   const TipRun& base = runs.front();
   auto change = [&](const TipRun& other) {
     double d = 0.0;
-    for (std::size_t k = 0; k < times.size(); ++k)
-      d = std::max(d, std::abs(other.x[k] - base.x[k]));
+    for (std::size_t k = 0; k < times.size(); ++k) d = std::max(d, std::abs(other.x[k] - base.x[k]));
     return d / (pc::small_angle * pc::length) / base.error;
   };
   const std::string tag = " N_b=" + std::to_string(base.segments);
   const TipRun half_dt = small_swing(base.segments, pc::stretching, 0.45, times, analytic);
-  summary.error_row("change/error with half the sub-step" + tag, change(half_dt), 0.0,
-                    change(half_dt), 0.05, half_dt.seconds);
+  summary.error_row("change/error with half the sub-step" + tag, change(half_dt), 0.0, change(half_dt), 0.05,
+                    half_dt.seconds);
   const TipRun stiff = small_swing(base.segments, 10 * pc::stretching, 0.9, times, analytic);
-  summary.error_row("change/error with K_s x10" + tag, change(stiff), 0.0, change(stiff), 0.1,
-                    stiff.seconds);
+  summary.error_row("change/error with K_s x10" + tag, change(stiff), 0.0, change(stiff), 0.1, stiff.seconds);
 
-  write_tip_csv((std::filesystem::path(summary.options().out_dir) / "pendulum_tip.csv").string(),
-                times, analytic, runs);
+  write_tip_csv((std::filesystem::path(summary.options().out_dir) / "pendulum_tip.csv").string(), times, analytic,
+                runs);
 }
 
 // One cycle of the K_b = 1e-3, 0.15 pi swing: the cycle ends at the second turning point
 // of the centre of mass (the tip itself wiggles with the higher modes).
 void large_swing(Summary& summary) {
   Stopwatch clock;
-  Filament f =
-      released(rope(pc::swing_segments, pc::swing_bending, pc::stretching, 0.9), pc::swing_angle);
+  Filament f = released(rope(pc::swing_segments, pc::swing_bending, pc::stretching, 0.9), pc::swing_angle);
   auto energy = [](const Filament& g) {
     const auto d = g.diagnostics();
     return d.kinetic_energy + d.elastic_energy() + g.constant_force_potential();
@@ -205,8 +195,8 @@ void large_swing(Summary& summary) {
   csv << "t,point,s,x,z\n";
   auto snapshot = [&] {
     for (Eigen::Index i = 0; i < f.points(); ++i)
-      csv << f.time() << ',' << i << ',' << i * f.ds() << ',' << f.positions()(0, i) << ','
-          << f.positions()(2, i) << '\n';
+      csv << f.time() << ',' << i << ',' << i * f.ds() << ',' << f.positions()(0, i) << ',' << f.positions()(2, i)
+          << '\n';
   };
   snapshot();
   double drift = 0.0, stretch = 0.0, next_snapshot = pc::snapshot_interval;
@@ -215,8 +205,7 @@ void large_swing(Summary& summary) {
   while (turning_points < 2 && f.time() < 5.0) {
     f.advance(pc::sample_interval);
     const double v = centre_velocity(f);
-    if (previous != 0.0 && v * previous < 0.0)
-      ++turning_points;
+    if (previous != 0.0 && v * previous < 0.0) ++turning_points;
     previous = v;
     drift = std::max(drift, std::abs(energy(f) - e0));
     stretch = std::max(stretch, f.diagnostics().max_stretch);
@@ -227,13 +216,12 @@ void large_swing(Summary& summary) {
   }
   const double scale = pc::density * pc::gravity * pc::length * pc::length;
   summary.info_row("swing 0.15pi cycle period [s]", f.time(), clock.seconds());
-  summary.info_row("swing period / linear first period",
-                   f.time() / (5.2255 * std::sqrt(pc::length / pc::gravity)));
+  summary.info_row("swing period / linear first period", f.time() / (5.2255 * std::sqrt(pc::length / pc::gravity)));
   summary.error_row("swing max stretch ratio", stretch, 0.0, stretch, 5e-3);
   summary.error_row("swing energy drift / (rho g L^2)", drift / scale, 0.0, drift / scale, 1e-5);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   Summary summary("pendulum", biofsi::validation::parse_options(argc, argv));

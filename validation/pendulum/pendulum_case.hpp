@@ -6,14 +6,14 @@
 namespace biofsi::validation::pendulum {
 
 constexpr double length = 1.0;
-constexpr double density = 1.0; // rho_d: no fluid, so the whole linear density
+constexpr double density = 1.0;  // rho_d: no fluid, so the whole linear density
 constexpr double gravity = 10.0;
 
 // Fig. 3.2c: K_b = 0, theta = 0.01, compared with eq. 96 (time factor restored,
 // INTERPRETATIONS.md: Pendulum: eq. 96 time factor).
 constexpr double small_angle = 0.01;
-constexpr double sample_interval = 0.005; // also the "fluid step" given to advance()
-constexpr double periods = 2.2;           // at least two periods, 5.2255 sqrt(L/g) each
+constexpr double sample_interval = 0.005;  // also the "fluid step" given to advance()
+constexpr double periods = 2.2;            // at least two periods, 5.2255 sqrt(L/g) each
 
 // Fig. 3.2b: K_b = 1e-3, theta = 0.15 pi, one cycle.
 constexpr double swing_bending = 1e-3;
@@ -27,9 +27,8 @@ constexpr double stretching = 1e5;
 
 inline std::vector<double> sample_times(double first_period) {
   std::vector<double> t;
-  for (int k = 0; k * sample_interval <= periods * first_period + 1e-12; ++k)
-    t.push_back(k * sample_interval);
+  for (int k = 0; k * sample_interval <= periods * first_period + 1e-12; ++k) t.push_back(k * sample_interval);
   return t;
 }
 
-} // namespace biofsi::validation::pendulum
+}  // namespace biofsi::validation::pendulum

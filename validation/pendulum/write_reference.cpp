@@ -11,8 +11,7 @@
 int main(int argc, char** argv) {
   namespace pc = biofsi::validation::pendulum;
   const std::string path =
-      argc > 1 ? argv[1]
-               : std::string(BIOFSI_SOURCE_DIR) + "/reference-data/pendulum_tip_series.csv";
+      argc > 1 ? argv[1] : std::string(BIOFSI_SOURCE_DIR) + "/reference-data/pendulum_tip_series.csv";
   const biofsi::structure::HangingChainSeries series(pc::length, pc::gravity, pc::small_angle);
   std::FILE* out = std::fopen(path.c_str(), "w");
   if (!out) {

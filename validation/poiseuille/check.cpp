@@ -43,8 +43,7 @@ namespace {
 
 using Result = validation::poiseuille::Result;
 
-Result run_channel(lbm::Collision model, int n_along, int H, double tau, double u_max,
-                   bool magic = false) {
+Result run_channel(lbm::Collision model, int n_along, int H, double tau, double u_max, bool magic = false) {
   const validation::poiseuille::SteadyCriterion stop{n_along > 2 ? 1e-10 : 1e-11, 1000};
   return validation::poiseuille::run(model, n_along, H, tau, u_max, magic, stop);
 }
@@ -60,8 +59,7 @@ int main(int argc, char** argv) {
   const int along = quick ? 2 : 150;
   {
     const auto r = run_channel(lbm::Collision::bgk, 2, H, tau, u_max);
-    summary.error_row("L2(u - exact discrete) bgk Re=10", r.discrete_error, 0.0,
-                      r.discrete_error, 1e-8, r.seconds);
+    summary.error_row("L2(u - exact discrete) bgk Re=10", r.discrete_error, 0.0, r.discrete_error, 1e-8, r.seconds);
     summary.info_row("L2(u - parabola) bgk Re=10", r.error, r.seconds);
     const auto m = run_channel(lbm::Collision::mrt, 2, H, tau, u_max);
     summary.info_row("L2(u - parabola) mrt(thesis rates) Re=10", m.error, m.seconds);
@@ -84,33 +82,31 @@ int main(int argc, char** argv) {
     // 1.1e-16 * 0.33 / 3e-5 = 1e-12. (Measured 2.2e-11; BGK's exact discrete error at
     // this u_max 1.8e-11.)
     const auto stokes = run_channel(lbm::Collision::mrt, 2, H, tau, u_max / 300, true);
-    summary.error_row("L2(u - parabola) mrt(magic) Re=1/30 (Stokes limit)", stokes.error, 0.0,
-                      stokes.error, 1e-10, stokes.seconds);
+    summary.error_row("L2(u - parabola) mrt(magic) Re=1/30 (Stokes limit)", stokes.error, 0.0, stokes.error, 1e-10,
+                      stokes.seconds);
     // The Re = 10 error is the u_max^2 term: order 2 in u_max (a wall offset would give
     // 0). 1.8 as for the resolution series below; the u_max / 10 error (1.1e-9) is 50
     // times the stop-criterion floor, which moves the order by < 0.01.
     const auto tenth = run_channel(lbm::Collision::mrt, 2, H, tau, u_max / 10, true);
     const auto at_re10 = along == 2 ? r : run_channel(lbm::Collision::mrt, 2, H, tau, u_max, true);
     summary.order_row("order in u_max of L2(u - parabola) mrt(magic) Re=10 and 1",
-                      validation::observed_order({u_max, u_max / 10}, {at_re10.error, tenth.error}),
-                      1.8, tenth.seconds);
+                      validation::observed_order({u_max, u_max / 10}, {at_re10.error, tenth.error}), 1.8,
+                      tenth.seconds);
   }
   // Resolution series at fixed tau: u_max scaled as 1/H (fixed Re/H^... diffusive).
   for (auto model : {lbm::Collision::bgk, lbm::Collision::mrt}) {
     std::vector<double> hs, errs;
-    const std::vector<int> sizes = quick ? std::vector<int>{8, 12, 16, 24}
-                                         : std::vector<int>{8, 16, 32, 64};
+    const std::vector<int> sizes = quick ? std::vector<int>{8, 12, 16, 24} : std::vector<int>{8, 16, 32, 64};
     double total = 0;
     for (int h : sizes) {
       const auto r = run_channel(model, 2, h, 0.8, 0.05 * 8.0 / h);
       hs.push_back(1.0 / h);
       errs.push_back(r.error);
       total += r.seconds;
-      summary.error_row("L2(u) " + lbm::to_string(model) + " tau=0.8 H=" + std::to_string(h),
-                        r.error, 0.0, r.error, 1e-1, r.seconds);
+      summary.error_row("L2(u) " + lbm::to_string(model) + " tau=0.8 H=" + std::to_string(h), r.error, 0.0, r.error,
+                        1e-1, r.seconds);
     }
-    summary.order_row("order " + lbm::to_string(model) + " tau=0.8",
-                      validation::observed_order(hs, errs), 1.8, total);
+    summary.order_row("order " + lbm::to_string(model) + " tau=0.8", validation::observed_order(hs, errs), 1.8, total);
   }
   return summary.finish();
 }

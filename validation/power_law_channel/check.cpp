@@ -45,8 +45,7 @@ Result run(double n, int D, double U) {
   validation::run_to_steady(fluid, 0, 0, 1e-10, 2000000, 1000);
   const double err = validation::relative_l2(fluid, 0, 0, [&](int z) {
     const double zp = z + 0.5, e = (n + 1) / n;
-    return std::pow(f / m, 1 / n) * n / (n + 1) *
-           (std::pow(D / 2.0, e) - std::pow(std::abs(D / 2.0 - zp), e));
+    return std::pow(f / m, 1 / n) * n / (n + 1) * (std::pow(D / 2.0, e) - std::pow(std::abs(D / 2.0 - zp), e));
   });
   double lo = 1e30, hi = 0;
   for (int z = 0; z < D; ++z) {
@@ -60,8 +59,7 @@ Result run(double n, int D, double U) {
 
 int main(int argc, char** argv) {
   validation::Summary summary("power_law_channel", validation::parse_options(argc, argv));
-  const std::vector<int> sizes = summary.quick() ? std::vector<int>{12, 16, 24}
-                                                 : std::vector<int>{16, 32, 64, 96};
+  const std::vector<int> sizes = summary.quick() ? std::vector<int>{12, 16, 24} : std::vector<int>{16, 32, 64, 96};
   const double U = 0.032;  // u0 = U/D: 1e-3 at D = 32, wall tau ~ 0.7-1.1
   for (double n : {0.5, 1.0, 1.5}) {
     char tag[32];
@@ -74,8 +72,8 @@ int main(int argc, char** argv) {
       errs.push_back(r.error);
       total += r.seconds;
       const bool finest = D == sizes.back();
-      summary.error_row(std::string("L2(u) ") + tag + " D=" + std::to_string(D), r.error, 0.0,
-                        r.error, finest ? 1e-2 : 1e-1, r.seconds);
+      summary.error_row(std::string("L2(u) ") + tag + " D=" + std::to_string(D), r.error, 0.0, r.error,
+                        finest ? 1e-2 : 1e-1, r.seconds);
       if (finest) {
         summary.info_row(std::string("tau min ") + tag, r.tau_lo);
         summary.info_row(std::string("tau max ") + tag, r.tau_hi);

@@ -120,8 +120,7 @@ std::vector<int> parse_radii(const std::string& text) {
     const std::string item = text.substr(pos, comma - pos);
     const int R = std::atoi(item.c_str());
     if (R < 3 || R > 40)
-      throw std::invalid_argument("BIOFSI_SPHERE_RADII: radius '" + item +
-                                  "' must be an integer in [3, 40] cells");
+      throw std::invalid_argument("BIOFSI_SPHERE_RADII: radius '" + item + "' must be an integer in [3, 40] cells");
     radii.push_back(R);
     pos = comma + 1;
   }
@@ -130,9 +129,7 @@ std::vector<int> parse_radii(const std::string& text) {
   return radii;
 }
 
-double amplitude_error(const Result& r) {
-  return std::abs(r.fit.amplitude - stokes_amplitude) / stokes_amplitude;
-}
+double amplitude_error(const Result& r) { return std::abs(r.fit.amplitude - stokes_amplitude) / stokes_amplitude; }
 double phase_error(const Result& r) { return std::abs(r.fit.lead_deg - stokes_lead_deg); }
 
 // Diagnostic of the diffuse interface: the radius R_e = x R of the sphere whose
@@ -184,10 +181,9 @@ void report(Summary& s, const Result& r) {
               "R_e - R = %.2f cells; internal/rigid %.3f; slip %.1e; periodicity dA/A %.1e; tau %.4f U_m %.4f T %ld; "
               "%ld cells; %.1f s (IB %.2e s/step, fluid %.2e s/step)\n",
               l.c_str(), r.fit.amplitude, 100 * (r.fit.amplitude / stokes_amplitude - 1), r.fit.lead_deg,
-              r.fit.lead_deg - stokes_lead_deg, r.fit_rigid.amplitude, r.fit_rigid.lead_deg,
-              effective_radius_excess(r), r.internal_ratio, r.max_slip,
-              std::abs(r.fit.amplitude - r.fit_previous.amplitude) / r.fit.amplitude, r.tau, r.velocity,
-              r.period, r.cells, r.seconds, r.ib_per_step, r.fluid_per_step);
+              r.fit.lead_deg - stokes_lead_deg, r.fit_rigid.amplitude, r.fit_rigid.lead_deg, effective_radius_excess(r),
+              r.internal_ratio, r.max_slip, std::abs(r.fit.amplitude - r.fit_previous.amplitude) / r.fit.amplitude,
+              r.tau, r.velocity, r.period, r.cells, r.seconds, r.ib_per_step, r.fluid_per_step);
   std::fflush(stdout);
 }
 
@@ -198,8 +194,8 @@ void write_curves(const std::string& dir, const std::vector<Result>& runs, const
   char buf[160];
   for (const auto& r : runs)
     for (std::size_t k = 0; k < r.cd.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%d,%g,%g,%.4f,%.6f,%.6f,%.6f,%.6f\n", r.c.radius, r.c.half_width,
-                    r.c.reynolds, r.c.retraction, r.phase[k], r.cd[k], r.cd_rigid[k], ref.at(r.phase[k]));
+      std::snprintf(buf, sizeof buf, "%d,%g,%g,%.4f,%.6f,%.6f,%.6f,%.6f\n", r.c.radius, r.c.half_width, r.c.reynolds,
+                    r.c.retraction, r.phase[k], r.cd[k], r.cd_rigid[k], ref.at(r.phase[k]));
       csv << buf;
     }
 }
@@ -259,9 +255,7 @@ void report_orders(Summary& s, const std::vector<Result>& runs, const std::strin
 }
 
 // Error series e(R) = C / R extrapolated from the two finest resolutions (p = 1).
-double first_order_limit(double R1, double v1, double R2, double v2) {
-  return (R2 * v2 - R1 * v1) / (R2 - R1);
-}
+double first_order_limit(double R1, double v1, double R2, double v2) { return (R2 * v2 - R1 * v1) / (R2 - R1); }
 
 }  // namespace
 
@@ -286,7 +280,8 @@ int main(int argc, char** argv) {
   for (int R : radii) {
     series.push_back(run_case(R, 4, 40, quick));
     report(summary, series.back());
-    summary.info_row("curve rms deviation/amplitude " + label(series.back()), curve_deviation(series.back(), reference));
+    summary.info_row("curve rms deviation/amplitude " + label(series.back()),
+                     curve_deviation(series.back(), reference));
   }
   report_orders(summary, series, "");
 
@@ -300,8 +295,8 @@ int main(int argc, char** argv) {
       // least 90 % of the excess (moving the points changes their spacing, so the residual is
       // not exactly 0; measured 7 % of it at R = 4, 1 % at R = 10).
       const HydrodynamicRadius again = calibrate(summary, R, excess);
-      summary.error_row("steady array |R_h - R| after / before retraction R=" + std::to_string(R),
-                        again.excess, 0, std::abs(again.excess) / excess, 0.1);
+      summary.error_row("steady array |R_h - R| after / before retraction R=" + std::to_string(R), again.excess, 0,
+                        std::abs(again.excess) / excess, 0.1);
     }
     calibrated.push_back(run_case(R, 4, 40, quick, excess));
     report(summary, calibrated.back());

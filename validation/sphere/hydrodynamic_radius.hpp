@@ -36,11 +36,11 @@ inline double cubic_array_drag_factor(double c) {
 }
 
 struct HydrodynamicRadius {
-  double radius = NAN;     // R_h, cells
-  double excess = NAN;     // R_h - R (nominal), cells
-  double drag_ratio = NAN; // F / (6 pi rho nu U R): measured drag over the nominal sphere's Stokes drag
-  double reynolds = NAN;   // 2 U R / nu
-  double converged = NAN;  // estimated relative distance of F from its steady value
+  double radius = NAN;      // R_h, cells
+  double excess = NAN;      // R_h - R (nominal), cells
+  double drag_ratio = NAN;  // F / (6 pi rho nu U R): measured drag over the nominal sphere's Stokes drag
+  double reynolds = NAN;    // 2 U R / nu
+  double converged = NAN;   // estimated relative distance of F from its steady value
   long steps = 0;
   double seconds = 0;
 };
@@ -104,8 +104,8 @@ inline HydrodynamicRadius measure_hydrodynamic_radius(int R, double retraction, 
   const auto drag_over_stokes = [&](double a) {
     return a * cubic_array_drag_factor(4 * std::numbers::pi / 3 * a * a * a / double(L * L * L));
   };
-  h.radius = solve_increasing(drag_over_stokes, drag / (6 * std::numbers::pi * nu * U), 0.5 * R,
-                              std::min(1.5 * R, 0.5 * L));
+  h.radius =
+      solve_increasing(drag_over_stokes, drag / (6 * std::numbers::pi * nu * U), 0.5 * R, std::min(1.5 * R, 0.5 * L));
   h.excess = h.radius - R;
   h.seconds = clock.seconds();
   return h;

@@ -21,9 +21,7 @@ constexpr double series_reynolds = 40.0;  // sets nu and w with U_m = max_veloci
 constexpr double max_velocity = 0.05;     // lattice units (Mach 0.087)
 
 // Unsteady-Stokes drag (Landau-Lifshitz sec. 24) in C_D units, U = U_m cos wt.
-inline double stokes_cd(double wt) {
-  return (1 + eps) * std::cos(wt) - (eps + 2 * eps * eps / 9) * std::sin(wt);
-}
+inline double stokes_cd(double wt) { return (1 + eps) * std::cos(wt) - (eps + 2 * eps * eps / 9) * std::sin(wt); }
 inline const double stokes_amplitude = std::hypot(1 + eps, eps + 2 * eps * eps / 9);
 inline const double stokes_lead_deg = std::atan2(eps + 2 * eps * eps / 9, 1 + eps) * 180 / pi;
 
@@ -160,8 +158,7 @@ inline Result run(const Case& c) {
   const double unit = 6 * pi * r.nu * r.velocity * R;  // 6 pi rho nu U_m R, rho = 1
   const double volume = 4.0 / 3.0 * pi * R * R * R;
   std::vector<double> internal;
-  const auto window = [&](long first, std::vector<double>& cd, std::vector<double>& cd_rigid,
-                          std::vector<double>& wt) {
+  const auto window = [&](long first, std::vector<double>& cd, std::vector<double>& cd_rigid, std::vector<double>& wt) {
     internal.clear();
     for (long n = first; n < first + r.period; ++n) {
       const double t = double(t0 + n);

@@ -39,8 +39,8 @@ int main(int argc, char** argv) {
     // The midpoint rule's O(1/n^2) error at n = 400 is ~1e-6 of the mean (n = 800 gives
     // 14.227051); 1e-4 leaves room for it and catches a wrong coefficient or sign of a term
     // (dropping the second term alone moves f Re by 4e-3).
-    summary.error_row("series f Re (Shah & London 14.22708)", fre, published,
-                      std::abs(fre / published - 1), 1e-4, clock.seconds());
+    summary.error_row("series f Re (Shah & London 14.22708)", fre, published, std::abs(fre / published - 1), 1e-4,
+                      clock.seconds());
   }
   const std::vector<int> sizes = summary.quick() ? std::vector<int>{8, 12, 16, 24} : std::vector<int>{8, 16, 32, 64};
   struct Variant {
@@ -60,16 +60,15 @@ int main(int argc, char** argv) {
       const auto stop = validation::poiseuille::viscous_time_criterion(H, tau, 1e-10);
       const auto r = validation::square_duct::run(v.collision, H, tau, u_centre, v.magic, stop);
       std::printf("  %s H = %d: L2 = %.3e (%ld steps, %.2f s)\n", v.name, H, r.error, r.steps, r.seconds);
-      summary.info_error_row(std::string("L2(u - series) ") + v.name + " tau=0.8 H=" + std::to_string(H), r.error,
-                             0.0, r.error, r.seconds);
+      summary.info_error_row(std::string("L2(u - series) ") + v.name + " tau=0.8 H=" + std::to_string(H), r.error, 0.0,
+                             r.error, r.seconds);
       h.push_back(1.0 / H);
       e.push_back(r.error);
       seconds += r.seconds;
     }
     summary.order_row(std::string("order ") + v.name + " tau=0.8", validation::observed_order(h, e), 1.8, seconds);
     if (v.magic)
-      summary.error_row(std::string("L2(u - series) ") + v.name + " at the finest grid", e.back(), 0.0, e.back(),
-                        1e-3);
+      summary.error_row(std::string("L2(u - series) ") + v.name + " at the finest grid", e.back(), 0.0, e.back(), 1e-3);
   }
   return summary.finish();
 }

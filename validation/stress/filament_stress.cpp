@@ -75,10 +75,10 @@ Outcome run(const Point& pt) {
 int main(int argc, char** argv) {
   const std::filesystem::path out = argc > 1 ? argv[1] : "results/stress";
   std::filesystem::create_directories(out);
-  biofsi::io::CsvWriter csv(out / "filament_stability.csv",
-                            {"K_s_N", "K_b_over_table", "tau", "stable", "max_substeps", "max_stretch",
-                             "tip_deflection_over_L"},
-                            {"linear_density", "reason"});
+  biofsi::io::CsvWriter csv(
+      out / "filament_stability.csv",
+      {"K_s_N", "K_b_over_table", "tau", "stable", "max_substeps", "max_stretch", "tip_deflection_over_L"},
+      {"linear_density", "reason"});
   int unstable = 0, total = 0;
   using biofsi::cilium::LinearDensity;
   for (double ks : {1e-9, 1e-8, 1e-7, 1e-6, 1e-5})
@@ -90,8 +90,7 @@ int main(int argc, char** argv) {
           unstable += !o.stable;
           std::string reason = o.reason;
           std::replace(reason.begin(), reason.end(), '\n', ' ');  // CsvWriter quotes the rest
-          const double values[] = {ks, kb, tau, double(o.stable), double(o.substeps), o.max_stretch,
-                                   o.tip_deflection};
+          const double values[] = {ks, kb, tau, double(o.stable), double(o.substeps), o.max_stretch, o.tip_deflection};
           const std::string texts[] = {biofsi::cilium::to_string(rho), reason};
           csv.row(values, texts);
         }

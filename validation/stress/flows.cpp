@@ -81,16 +81,13 @@ double wave_decay_time(double tau) {
 }  // namespace
 
 long planned_steps(const SweepPoint& p, const SweepLimits& limits) {
-  const double length = p.flow == FlowKind::channel
-                            ? limits.channel_diffusion_times * channel_diffusion_time(p.tau)
-                            : limits.wave_decay_times * wave_decay_time(p.tau);
+  const double length = p.flow == FlowKind::channel ? limits.channel_diffusion_times * channel_diffusion_time(p.tau)
+                                                    : limits.wave_decay_times * wave_decay_time(p.tau);
   return std::clamp(std::lround(length), 1L, limits.max_steps);
 }
 
 double planned_cell_updates(const SweepPoint& p, const SweepLimits& limits) {
-  const double cells = p.flow == FlowKind::channel
-                           ? channel_side * channel_side * channel_height
-                           : wave_length;
+  const double cells = p.flow == FlowKind::channel ? channel_side * channel_side * channel_height : wave_length;
   return cells * double(planned_steps(p, limits));
 }
 
@@ -131,8 +128,7 @@ PointResult run_channel(const SweepPoint& p, const SweepLimits& limits) {
 
   const double diffusion_time = channel_diffusion_time(p.tau);
   const long steps = planned_steps(p, limits);
-  PointResult r = from_outcome(
-      advance_monitored(fluid, steps, limits.check_every, limits.max_speed), steps);
+  PointResult r = from_outcome(advance_monitored(fluid, steps, limits.check_every, limits.max_speed), steps);
   r.run_length = double(r.steps) / diffusion_time;
   if (r.status != "stable") return r;
 
@@ -158,14 +154,12 @@ PointResult run_shear_wave(const SweepPoint& p, const SweepLimits& limits) {
   for (int z = 0; z < N; ++z) {
     Gradient G{};
     G[2][0] = U * k * std::cos(k * z);
-    fluid.set_populations(0, 0, z,
-                          chapman_enskog(seed.next(), {U * std::sin(k * z), 0, 0}, G, p.tau));
+    fluid.set_populations(0, 0, z, chapman_enskog(seed.next(), {U * std::sin(k * z), 0, 0}, G, p.tau));
   }
 
   const double decay_time = wave_decay_time(p.tau);
   const long steps = planned_steps(p, limits);
-  PointResult r = from_outcome(
-      advance_monitored(fluid, steps, limits.check_every, limits.max_speed), steps);
+  PointResult r = from_outcome(advance_monitored(fluid, steps, limits.check_every, limits.max_speed), steps);
   r.run_length = double(r.steps) / decay_time;
   if (r.status != "stable") return r;
 
@@ -192,8 +186,7 @@ PointResult run_point(const SweepPoint& point, const SweepLimits& limits) {
   const auto start = std::chrono::steady_clock::now();
   PointResult r;
   try {
-    r = point.flow == FlowKind::channel ? run_channel(point, limits)
-                                        : run_shear_wave(point, limits);
+    r = point.flow == FlowKind::channel ? run_channel(point, limits) : run_shear_wave(point, limits);
   } catch (const std::exception& e) {
     r = PointResult{};
     r.status = "error";

@@ -23,7 +23,7 @@ struct PointResult {
   long steps = 0;                 // steps run
   double run_length = NAN;        // steps in the flow's viscous time: H^2/nu or 1/(nu k^2)
   double seconds = 0;
-  std::string detail;             // unstable: Instability::describe; error: the exception
+  std::string detail;  // unstable: Instability::describe; error: the exception
 };
 
 inline constexpr int channel_height = 16;

@@ -6,8 +6,7 @@
 namespace biofsi::stress {
 
 RunOutcome advance_monitored(flow::Fluid& fluid, long steps, int check_every, double max_speed) {
-  if (check_every < 1)
-    throw std::invalid_argument("check_every = " + std::to_string(check_every) + " must be >= 1");
+  if (check_every < 1) throw std::invalid_argument("check_every = " + std::to_string(check_every) + " must be >= 1");
   while (fluid.time() < steps) {
     const long chunk = std::min<long>(check_every, steps - fluid.time());
     for (long k = 0; k < chunk; ++k) fluid.step();

@@ -32,24 +32,22 @@ void write_csv(const std::filesystem::path& file, const std::vector<SweepRow>& r
     out << "flow,collision,tau,mach,status,failed_step,error,wall_seconds,"
            "steps,run_length,shape_error,detail\n";
     for (const auto& [p, r] : rows)
-      out << to_string(p.flow) << ',' << p.model.name << ',' << number(p.tau) << ','
-          << number(p.mach) << ',' << r.status << ',' << r.failed_step << ','
-          << number(r.error, "%.6e") << ',' << number(r.seconds, "%.4f") << ',' << r.steps << ','
-          << number(r.run_length, "%.4g") << ',' << number(r.shape_error, "%.6e") << ','
+      out << to_string(p.flow) << ',' << p.model.name << ',' << number(p.tau) << ',' << number(p.mach) << ','
+          << r.status << ',' << r.failed_step << ',' << number(r.error, "%.6e") << ',' << number(r.seconds, "%.4f")
+          << ',' << r.steps << ',' << number(r.run_length, "%.4g") << ',' << number(r.shape_error, "%.6e") << ','
           << quoted(r.detail) << '\n';
   });
 }
 
 void print_table(std::ostream& out, const std::vector<SweepRow>& rows) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %-9s %6s %5s %-8s %11s %11s %9s %8s %9s\n", "flow",
-                "collision", "tau", "mach", "status", "failed_step", "error", "steps",
-                "run_len", "wall_s");
+  std::snprintf(line, sizeof line, "%-10s %-9s %6s %5s %-8s %11s %11s %9s %8s %9s\n", "flow", "collision", "tau",
+                "mach", "status", "failed_step", "error", "steps", "run_len", "wall_s");
   out << line;
   for (const auto& [p, r] : rows) {
     std::snprintf(line, sizeof line, "%-10s %-9s %6.3f %5.2f %-8s %11ld %11.3e %9ld %8.3g %9.3f\n",
-                  to_string(p.flow).c_str(), p.model.name.c_str(), p.tau, p.mach,
-                  r.status.c_str(), r.failed_step, r.error, r.steps, r.run_length, r.seconds);
+                  to_string(p.flow).c_str(), p.model.name.c_str(), p.tau, p.mach, r.status.c_str(), r.failed_step,
+                  r.error, r.steps, r.run_length, r.seconds);
     out << line;
   }
 }

@@ -43,8 +43,8 @@ Options parse(int argc, char** argv) {
   Options o;
   std::string out;
   po::options_description named("biofsi_stress [--quick] [OUT]");
-  named.add_options()("help,h", "this text")(
-      "quick", po::bool_switch(&o.quick), "3 tau x 3 Mach subset, shorter runs (< 60 s)")(
+  named.add_options()("help,h", "this text")("quick", po::bool_switch(&o.quick),
+                                             "3 tau x 3 Mach subset, shorter runs (< 60 s)")(
       "out", po::value(&out)->default_value("results/stress"), "output folder");
   po::positional_options_description positional;
   positional.add("out", 1);
@@ -60,8 +60,7 @@ Options parse(int argc, char** argv) {
 }
 
 // Longest points first, so that no thread is left with a long one at the end.
-std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points,
-                                       const SweepLimits& limits) {
+std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points, const SweepLimits& limits) {
   std::vector<std::size_t> order(points.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -84,9 +83,8 @@ std::vector<SweepRow> run_sweep(const Grid& grid, int workers) {
       const std::size_t i = order[k];
       rows[i] = {points[i], run_point(points[i], grid.limits)};
       const std::lock_guard<std::mutex> lock(progress);
-      std::fprintf(stderr, "[%3zu/%zu] %-10s %-9s tau=%-6g Ma=%-5g %-8s %.2f s\n", ++done,
-                   points.size(), to_string(points[i].flow).c_str(),
-                   points[i].model.name.c_str(), points[i].tau, points[i].mach,
+      std::fprintf(stderr, "[%3zu/%zu] %-10s %-9s tau=%-6g Ma=%-5g %-8s %.2f s\n", ++done, points.size(),
+                   to_string(points[i].flow).c_str(), points[i].model.name.c_str(), points[i].tau, points[i].mach,
                    rows[i].result.status.c_str(), rows[i].result.seconds);
     }
   };
@@ -109,23 +107,21 @@ int main(int argc, char** argv) {
   const Grid grid = options.quick ? quick_grid() : full_grid();
   std::filesystem::create_directories(options.out_dir);
   const int workers = std::max(1, omp_get_max_threads());
-  std::fprintf(stderr, "stress sweep: %zu points on %d threads%s\n", expand(grid).size(),
-               workers, options.quick ? " (quick)" : "");
+  std::fprintf(stderr, "stress sweep: %zu points on %d threads%s\n", expand(grid).size(), workers,
+               options.quick ? " (quick)" : "");
 
   const auto start = std::chrono::steady_clock::now();
   const auto rows = run_sweep(grid, workers);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const auto csv = options.out_dir / "stability.csv";
   write_csv(csv, rows);
   print_table(std::cout, rows);
   std::cout << "\n";
   print_overview(std::cout, rows);
-  std::printf("\n%zu points in %.1f s wall on %d threads -> %s\n", rows.size(), seconds,
-              workers, csv.c_str());
+  std::printf("\n%zu points in %.1f s wall on %d threads -> %s\n", rows.size(), seconds, workers, csv.c_str());
   // A point that threw is a bug in the program, not a property of the scheme.
-  const bool any_error = std::any_of(rows.begin(), rows.end(),
-                                     [](const SweepRow& r) { return r.result.status == "error"; });
+  const bool any_error =
+      std::any_of(rows.begin(), rows.end(), [](const SweepRow& r) { return r.result.status == "error"; });
   return any_error ? 1 : 0;
 }

@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       summary.error_row(name + " WSS phase error (deg) at the finest grid", ep.back(), 0, ep.back(),
                         v.phase_tolerance_deg);
       summary.order_row(name + " WSS amplitude observed order", biofsi::validation::observed_order(h, ea), 1.5,
-                          seconds);
+                        seconds);
     }
   }
   return summary.finish();

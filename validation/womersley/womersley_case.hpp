@@ -28,8 +28,8 @@ inline cd exact_wss(double A, double w, double nu, double D) {
 
 struct Result {
   double error = 0, seconds = 0;
-  double wss_amplitude_error = 0;  // |R - |C|| / |C|
-  double wss_phase_error_deg = 0;  // phi - arg C
+  double wss_amplitude_error = 0;                  // |R - |C|| / |C|
+  double wss_phase_error_deg = 0;                  // phi - arg C
   double wss_amplitude_Pa = 0, wss_phase_deg = 0;  // the measured first harmonic
   long steps = 0;
 };

@@ -29,8 +29,7 @@ Averaged measure(flow::Fluid& fluid, int x) {
   Averaged a{std::vector<double>(H, 0.0), 0.0};
   for (int k = 0; k < 2; ++k, fluid.step()) {
     for (int z = 0; z < H; ++z) a.u[z] += 0.5 * fluid.moments(x, 0, z).u[0];
-    a.dpdx += 0.5 * lattice::cs2 *
-              (fluid.moments(x + 1, 0, H / 2).rho - fluid.moments(x - 1, 0, H / 2).rho) / 2.0;
+    a.dpdx += 0.5 * lattice::cs2 * (fluid.moments(x + 1, 0, H / 2).rho - fluid.moments(x - 1, 0, H / 2).rho) / 2.0;
   }
   return a;
 }
@@ -77,8 +76,8 @@ int main(int argc, char** argv) {
   }
   // Velocity inlet with the parabola, each outflow: the parabola must survive
   // to the outlet (profile at the last inner node against the inlet one).
-  for (Type outflow : {Type::outflow_neumann, Type::outflow_extrapolation,
-                       Type::outflow_convective, Type::zou_he_pressure}) {
+  for (Type outflow :
+       {Type::outflow_neumann, Type::outflow_extrapolation, Type::outflow_convective, Type::zou_he_pressure}) {
     validation::Stopwatch clock;
     flow::FluidSetup s;
     s.extent = {L, 1, H};

@@ -189,7 +189,8 @@ Point steady(plb::Dynamics<T, D>* dynamics, const Options& o, double tau, int H)
   build(lattice, duct, f);
   const double viscous_time = double(H) * H / nu;
   const long check_every = std::max(100L, long(std::ceil(0.05 * viscous_time)));
-  const long steps = run_to_steady(lattice, duct ? H / 2 + 1 : 0, H, o.tolerance, check_every, long(200 * viscous_time));
+  const long steps =
+      run_to_steady(lattice, duct ? H / 2 + 1 : 0, H, o.tolerance, check_every, long(200 * viscous_time));
   double num = 0, den = 0;
   for (int y = 0; y < (duct ? H : 1); ++y)
     for (int z = 0; z < H; ++z) {

@@ -57,11 +57,11 @@ struct Options {
   int repeats = 5;
   std::vector<std::string> kernels{"bgk", "mrt"};
   double tau = 0.8;
-  bool statistics = false; // Palabos's per-step energy/density reduction, off for its best speed
+  bool statistics = false;  // Palabos's per-step energy/density reduction, off for its best speed
 };
 
 struct Measurement {
-  std::vector<double> mlups; // one value per timed repetition
+  std::vector<double> mlups;  // one value per timed repetition
   double viscosity_measured = 0.0;
   double viscosity_expected = 0.0;
   double mass_drift = 0.0;
@@ -87,13 +87,10 @@ std::vector<std::string> split_commas(const std::string& list) {
 
 void check_ranges(const Options& options) {
   for (plint n : options.sizes) {
-    if (n < 8 || n > 1024)
-      throw std::invalid_argument(out_of_range("size", n, "8..1024"));
+    if (n < 8 || n > 1024) throw std::invalid_argument(out_of_range("size", n, "8..1024"));
   }
-  if (options.steps < 1)
-    throw std::invalid_argument(out_of_range("steps", options.steps, ">= 1"));
-  if (options.warmup < 0)
-    throw std::invalid_argument(out_of_range("warmup", options.warmup, ">= 0"));
+  if (options.steps < 1) throw std::invalid_argument(out_of_range("steps", options.steps, ">= 1"));
+  if (options.warmup < 0) throw std::invalid_argument(out_of_range("warmup", options.warmup, ">= 0"));
   if (options.repeats < 1) {
     throw std::invalid_argument(out_of_range("repeats", options.repeats, ">= 1"));
   }
@@ -113,27 +110,23 @@ bool parse_options(int argc, char** argv, Options& options) {
   add("help", "this text");
   add("size", po::value(&size)->default_value(size), "box edge N in cells (N^3 cells)");
   add("size2", po::value(&size2), "a second box edge, measured after the first");
-  add("steps", po::value(&options.steps)->default_value(options.steps),
-      "steps per timed repetition");
+  add("steps", po::value(&options.steps)->default_value(options.steps), "steps per timed repetition");
   add("warmup", po::value(&options.warmup)->default_value(options.warmup), "untimed steps first");
   add("repeats", po::value(&options.repeats)->default_value(options.repeats),
       "timed repetitions; the median is printed");
   add("kernels", po::value(&kernels)->default_value(kernels), "comma list of bgk, mrt");
-  add("tau", po::value(&options.tau)->default_value(options.tau),
-      "relaxation time of the shear modes");
+  add("tau", po::value(&options.tau)->default_value(options.tau), "relaxation time of the shear modes");
   add("statistics", po::bool_switch(&options.statistics),
       "keep Palabos's internal per-step statistics (an MPI reduction every step)");
   po::variables_map values;
   po::store(po::parse_command_line(argc, argv, description), values);
   po::notify(values);
   if (values.count("help")) {
-    if (plb::global::mpi().isMainProcessor())
-      std::cout << description;
+    if (plb::global::mpi().isMainProcessor()) std::cout << description;
     return false;
   }
   options.sizes = {size};
-  if (values.count("size2"))
-    options.sizes.push_back(size2);
+  if (values.count("size2")) options.sizes.push_back(size2);
   options.kernels = split_commas(kernels);
   check_ranges(options);
   return true;
@@ -155,7 +148,7 @@ private:
 };
 
 double now_seconds() {
-  plb::global::mpi().barrier(); // every rank has finished the steps being timed
+  plb::global::mpi().barrier();  // every rank has finished the steps being timed
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
@@ -167,8 +160,7 @@ Measurement measure(plb::Dynamics<T, Descriptor>* dynamics, plint n, const Optio
   const ShearWave wave(n, 0.01);
   plb::initializeAtEquilibrium(lattice, lattice.getBoundingBox(), wave);
   lattice.initialize();
-  for (int step = 0; step < options.warmup; ++step)
-    lattice.collideAndStream();
+  for (int step = 0; step < options.warmup; ++step) lattice.collideAndStream();
 
   const T energy_before = plb::computeAverageEnergy(lattice);
   const T mass_before = plb::computeAverageDensity(lattice);
@@ -176,8 +168,7 @@ Measurement measure(plb::Dynamics<T, Descriptor>* dynamics, plint n, const Optio
   const double cells = static_cast<double>(n) * n * n;
   for (int repeat = 0; repeat < options.repeats; ++repeat) {
     const double start = now_seconds();
-    for (int step = 0; step < options.steps; ++step)
-      lattice.collideAndStream();
+    for (int step = 0; step < options.steps; ++step) lattice.collideAndStream();
     result.mlups.push_back(cells * options.steps / (now_seconds() - start) / 1e6);
   }
   const T energy_after = plb::computeAverageEnergy(lattice);
@@ -193,8 +184,8 @@ Measurement measure(plb::Dynamics<T, Descriptor>* dynamics, plint n, const Optio
 Measurement measure_kernel(const std::string& kernel, plint n, const Options& options) {
   const T omega = 1 / options.tau;
   if (kernel == "bgk") {
-    return measure<plb::descriptors::D3Q19Descriptor>(
-        new plb::BGKdynamics<T, plb::descriptors::D3Q19Descriptor>(omega), n, options);
+    return measure<plb::descriptors::D3Q19Descriptor>(new plb::BGKdynamics<T, plb::descriptors::D3Q19Descriptor>(omega),
+                                                      n, options);
   }
   // MRTdynamics relaxes the five shear moments with omega (nu as for BGK) and the
   // others with d'Humieres' fixed rates (MRTD3Q19DescriptorBase::S).
@@ -213,32 +204,28 @@ double median(std::vector<double> values) {
 bool report(const std::string& kernel, plint n, const Measurement& result) {
   const int ranks = plb::global::mpi().getSize();
   const double cells = static_cast<double>(n) * n * n;
-  const double viscosity_error =
-      std::abs(result.viscosity_measured / result.viscosity_expected - 1);
+  const double viscosity_error = std::abs(result.viscosity_measured / result.viscosity_expected - 1);
   const bool passed = viscosity_error < 0.02 && result.mass_drift < 1e-10;
-  std::cout << "palabos," << kernel << ",double," << static_cast<long long>(cells) << "," << ranks
-            << "," << median(result.mlups) << ",\n";
+  std::cout << "palabos," << kernel << ",double," << static_cast<long long>(cells) << "," << ranks << ","
+            << median(result.mlups) << ",\n";
   const auto [slowest, fastest] = std::minmax_element(result.mlups.begin(), result.mlups.end());
-  std::cerr << "# palabos " << kernel << " N=" << n << " ranks=" << ranks << ": MLUPS median "
-            << median(result.mlups) << " min " << *slowest << " max " << *fastest << " over "
-            << result.mlups.size() << " repetitions; shear-wave viscosity "
-            << result.viscosity_measured << " (expected " << result.viscosity_expected
-            << ", rel. error " << viscosity_error << "), mass drift " << result.mass_drift
+  std::cerr << "# palabos " << kernel << " N=" << n << " ranks=" << ranks << ": MLUPS median " << median(result.mlups)
+            << " min " << *slowest << " max " << *fastest << " over " << result.mlups.size()
+            << " repetitions; shear-wave viscosity " << result.viscosity_measured << " (expected "
+            << result.viscosity_expected << ", rel. error " << viscosity_error << "), mass drift " << result.mass_drift
             << (passed ? "  [check PASS]" : "  [check FAIL]") << "\n";
   return passed;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   plb::plbInit(&argc, &argv);
   Options options;
   try {
-    if (!parse_options(argc, argv, options))
-      return 0;
+    if (!parse_options(argc, argv, options)) return 0;
   } catch (const std::exception& error) {
-    if (plb::global::mpi().isMainProcessor())
-      std::cerr << "biofsi_bench_palabos: " << error.what() << "\n";
+    if (plb::global::mpi().isMainProcessor()) std::cerr << "biofsi_bench_palabos: " << error.what() << "\n";
     return 2;
   }
   const bool main_rank = plb::global::mpi().isMainProcessor();
@@ -246,8 +233,7 @@ int main(int argc, char** argv) {
   for (plint n : options.sizes) {
     for (const std::string& kernel : options.kernels) {
       const Measurement result = measure_kernel(kernel, n, options);
-      if (main_rank)
-        all_passed = report(kernel, n, result) && all_passed;
+      if (main_rank) all_passed = report(kernel, n, result) && all_passed;
     }
   }
   return all_passed ? 0 : 1;
