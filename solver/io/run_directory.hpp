@@ -43,7 +43,7 @@ public:
 
   // Reopens a folder made by create() (for resume). It is committed from the
   // start; run.json gets status "running" and a "resumed" time, and close()
-  // adds this session's wall time to the earlier one.
+  // adds this invocation's wall time to the earlier ones.
   static RunDirectory reopen(const std::filesystem::path& directory);
 
   RunDirectory(RunDirectory&& other) noexcept;
@@ -76,7 +76,7 @@ private:
   std::filesystem::path created_parent_;                     // the scene folder, if create() made it
   std::vector<std::pair<std::string, std::string>> fields_;  // run.json, in order
   double started_ = 0.0;                                     // steady clock, seconds
-  double earlier_wall_seconds_ = 0.0;                        // from the sessions before a reopen
+  double earlier_wall_seconds_ = 0.0;                        // from the invocations before a reopen
 };
 
 }  // namespace biofsi::io
