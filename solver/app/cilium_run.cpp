@@ -9,6 +9,7 @@
 #include "app/cilium_checks.hpp"
 #include "app/cilium_scene.hpp"
 #include "app/commands.hpp"
+#include "app/run_folder.hpp"
 #include "app/study_run.hpp"
 #include <filesystem>
 
@@ -71,9 +72,7 @@ int cilium_command(const CommandLine& cl) {
         c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
     return exit_code::done;
   }
-  io::RunDirectory run =
-      cl.resume ? io::RunDirectory::reopen(*cl.resume)
-                : io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+  io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume) : create_run_directory(cl, scene);
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());

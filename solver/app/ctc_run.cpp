@@ -8,6 +8,7 @@
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "app/ctc_scene.hpp"
+#include "app/run_folder.hpp"
 #include "app/study_run.hpp"
 #include "ctc/transit.hpp"
 #include "io/run_directory.hpp"
@@ -21,7 +22,7 @@ int ctc_command(const CommandLine& cl) {
              ctc::to_string(p.vessel), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt, p.run.seed,
              p.run.max_time / p.fluid.dt);
   std::fflush(stdout);
-  io::RunDirectory run = io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
+  io::RunDirectory run = create_run_directory(cl, scene);
   run.commit();
   return run_study_and_close(run, scene, [&] {
     const ctc::TransitSummary r = ctc::run_transit(p, run.root());

@@ -11,6 +11,7 @@
 #include "app/commands.hpp"
 #include "app/fluid_case.hpp"
 #include "app/fluid_scene.hpp"
+#include "app/run_folder.hpp"
 #include "app/run_outputs.hpp"
 #include "app/time_loop.hpp"
 #include "io/run_directory.hpp"
@@ -23,18 +24,6 @@ flow::Fluid make_fluid(const FluidCase& c) {
   flow::Fluid fluid(c.setup);
   fluid.initialize_uniform(c.initial_density, c.initial_velocity);
   return fluid;
-}
-
-io::RunDirectory create_run_directory(const CommandLine& cl, const io::Scene& scene) {
-  if (cl.run_id && std::filesystem::exists(cl.results / scene.name() / *cl.run_id))
-    throw UsageError("--run-id " + *cl.run_id + ": the run folder " +
-                     (cl.results / scene.name() / *cl.run_id).string() +
-                     " exists already (choose another id or remove it)");
-  try {
-    return io::RunDirectory::create(cl.results, scene, {git_revision(), BIOFSI_BUILD_TYPE, 0}, cl.run_id);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--run-id: ") + e.what());
-  }
 }
 
 void report_finished(const io::RunDirectory& run, const FluidCase& c, const LoopResult& r) {

@@ -102,12 +102,16 @@ RunDirectory::~RunDirectory() {
 
 RunDirectory RunDirectory::create(const fs::path& results_root, const Scene& scene, const RunInfo& info,
                                   const std::optional<std::string>& run_id) {
+  if (run_id) check_run_id(*run_id);  // before any folder exists
   const fs::path parent = results_root / scene.name();
   const bool parent_existed = fs::exists(parent);
-  fs::create_directories(parent);
+  std::error_code error;
+  fs::create_directories(parent, error);
+  if (error)
+    throw std::invalid_argument("the results folder " + parent.string() + " cannot be created (" + error.message() +
+                                ")");
   fs::path root;
   if (run_id) {
-    check_run_id(*run_id);
     root = parent / *run_id;
     if (!fs::create_directory(root)) throw std::runtime_error("run directory " + root.string() + " already exists");
   } else {

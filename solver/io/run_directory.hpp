@@ -31,6 +31,8 @@ struct RunInfo {
   int threads = 0;  // 0: omp_get_max_threads()
 };
 
+// create() throws std::invalid_argument for the caller's input: a run id that is not a plain
+// folder name (checked before anything is created) or a results folder that cannot be made.
 enum class RunOutcome { finished, unstable, interrupted, failed };  // interrupted: by SIGINT/SIGTERM
 
 class RunDirectory {

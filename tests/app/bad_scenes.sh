@@ -191,6 +191,17 @@ group_bad() {
   local rc=$?
   if [[ $rc -eq 2 && -e "$results/good_channel/keep/marker" && $(ls "$results/good_channel/keep") == marker ]] &&
     grep -q "exists already" "$work/err"; then pass "existing_run_id"; else fail "existing_run_id: exit $rc: $(cat "$work/err")"; fi
+  # Every command: a run id that is not a folder name is refused before any folder exists, and
+  # a results folder that cannot be made (under /proc) is bad input too, not an internal error.
+  local cmd
+  for cmd in "run $good" "cilium $scenes/cilium/smoke.ini" "ctc $scenes/ctc/small.ini"; do
+    expect_bad "${cmd%% *}_run_id_path" "run id 'a/b' is not a plain folder name" $cmd --run-id a/b
+    "$biofsi" $cmd --results /proc/biofsi-test >/dev/null 2>"$work/err"
+    rc=$?
+    if [[ $rc -eq 2 ]] && grep -q "the results folder /proc/biofsi-test/.* cannot be created" "$work/err"; then
+      pass "${cmd%% *}_results_not_writable"
+    else fail "${cmd%% *}_results_not_writable: exit $rc: $(cat "$work/err")"; fi
+  done
 }
 
 # The last value of a CSV column (by name).
