@@ -3,6 +3,7 @@
 # versions and summarize_validation prints results/validation/summary.csv.
 add_library(biofsi_validation_harness STATIC harness/summary.cpp)
 target_include_directories(biofsi_validation_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/harness)
+target_link_libraries(biofsi_validation_harness PUBLIC biofsi_core)
 
 add_executable(summarize_validation harness/summarize.cpp)
 target_link_libraries(summarize_validation PRIVATE biofsi_validation_harness biofsi_deps)

@@ -109,7 +109,7 @@ private:
   }
 
   static std::string missing_key_message(const KeySpec& spec) {
-    std::string what = type_name(spec.type);
+    std::string what = to_string(spec.type);
     if (!spec.unit.empty()) what += ", " + spec.unit;
     return "missing required key '" + spec.key + "' (" + what + ": " + spec.help + ")";
   }
@@ -129,7 +129,7 @@ const Scene::Entry& Scene::entry(const std::string& key, KeyType type) const {
   const KeySpec* spec = schema_.find(key);
   if (!spec) throw std::logic_error("scene: key '" + key + "' is not declared in the schema");
   if (spec->type != type)
-    throw std::logic_error("scene: key '" + key + "' is a " + type_name(spec->type) + ", read as a " + type_name(type));
+    throw std::logic_error("scene: key '" + key + "' is a " + to_string(spec->type) + ", read as a " + to_string(type));
   return entries_.at(key);
 }
 

@@ -57,7 +57,15 @@ struct Range {
 };
 
 enum class KeyType { real, integer, text, flag, choice, vector3 };
-const char* type_name(KeyType type);
+constexpr std::array<core::Named<KeyType>, 6> enum_table(KeyType) {
+  return {{{KeyType::real, "real"},
+           {KeyType::integer, "integer"},
+           {KeyType::text, "text"},
+           {KeyType::flag, "flag"},
+           {KeyType::choice, "choice"},
+           {KeyType::vector3, "vector3"}}};
+}
+using core::to_string;
 
 // A resolved value; a choice is held as its std::string.
 using SceneValue = std::variant<double, long, std::string, bool, std::array<double, 3>>;

@@ -60,24 +60,6 @@ std::string Range::describe() const {
   return text;
 }
 
-const char* type_name(KeyType type) {
-  switch (type) {
-  case KeyType::real:
-    return "real";
-  case KeyType::integer:
-    return "integer";
-  case KeyType::text:
-    return "text";
-  case KeyType::flag:
-    return "flag";
-  case KeyType::choice:
-    return "choice";
-  case KeyType::vector3:
-    return "vector3";
-  }
-  return "?";
-}
-
 std::string KeySpec::section() const {
   const auto dot = key.rfind('.');
   return dot == std::string::npos ? "" : key.substr(0, dot);
@@ -180,7 +162,7 @@ std::string SceneSchema::help_text() const {
                                                              : "";
     std::string default_text = spec.default_value ? detail::format_value(*spec.default_value) : "(required)";
     if (default_text.empty()) default_text = "\"\"";  // an empty text, not a missing column
-    rows.push_back({spec.key, type_name(spec.type), default_text, spec.unit, allowed, spec.help});
+    rows.push_back({spec.key, to_string(spec.type), default_text, spec.unit, allowed, spec.help});
   }
   std::vector<std::size_t> width(header.size(), 0);
   for (const auto& row : rows)

@@ -144,7 +144,7 @@ TEST(SceneSchema, HelpTextListsEveryKeyWithTypeDefaultUnitAndRange) {
     std::string line;
     ASSERT_TRUE(std::getline(lines, line));
     EXPECT_EQ(line.rfind(spec.key + " ", 0), 0u) << line;
-    EXPECT_NE(line.find(type_name(spec.type)), std::string::npos) << line;
+    EXPECT_NE(line.find(to_string(spec.type)), std::string::npos) << line;
   }
   EXPECT_NE(help.find("(required)"), std::string::npos);
   EXPECT_NE(help.find("(0.5, inf)"), std::string::npos);

@@ -25,22 +25,11 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-const char* status_name(Status s) {
-  switch (s) {
-  case Status::pass:
-    return "PASS";
-  case Status::fail:
-    return "FAIL";
-  case Status::info:
-    return "INFO";
-  }
-  return "FAIL";
-}
+std::string status_name(Status s) { return core::to_string(s); }
 
 std::optional<Status> parse_status(const std::string& word) {
-  if (word == "PASS") return Status::pass;
-  if (word == "FAIL") return Status::fail;
-  if (word == "INFO") return Status::info;
+  for (const auto& entry : core::table_of<Status>())
+    if (entry.name == word) return entry.value;
   return std::nullopt;
 }
 
@@ -100,7 +89,7 @@ int Summary::finish() const {
   for (const auto& r : rows_)
     std::printf("%-22s %-44s %12s %12s %10s %10s %7s %9s %s\n", case_name_.c_str(), r.quantity.c_str(),
                 num(r.value).c_str(), num(r.reference).c_str(), num(r.error).c_str(), num(r.tolerance).c_str(),
-                num(r.order).c_str(), num(r.wall_seconds).c_str(), status_name(r.status));
+                num(r.order).c_str(), num(r.wall_seconds).c_str(), status_name(r.status).c_str());
   const int failed = count[static_cast<int>(Status::fail)];
   std::printf("\n%s: %d pass, %d fail, %d info -> %s\n", case_name_.c_str(), count[static_cast<int>(Status::pass)],
               failed, count[static_cast<int>(Status::info)], path.c_str());

@@ -11,18 +11,24 @@
 // pass/fail meaning (a run time, a parameter, an open gap): it never counts as
 // a pass, so a table of INFO rows cannot read as a validated case.
 // The executable exits non-zero when any row fails.
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/enum_names.hpp"
+
 namespace biofsi::validation {
 
 enum class Status { pass, fail, info };
 
 // The word written to the status column; summarize_validation reads it back.
-const char* status_name(Status s);
+constexpr std::array<core::Named<Status>, 3> enum_table(Status) {
+  return {{{Status::pass, "PASS"}, {Status::fail, "FAIL"}, {Status::info, "INFO"}}};
+}
+std::string status_name(Status s);
 // Inverse of status_name; nullopt for any other word (a malformed table).
 std::optional<Status> parse_status(const std::string& word);
 
