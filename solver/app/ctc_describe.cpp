@@ -1,15 +1,16 @@
 // `biofsi ctc-describe SCENE.ini`: a chapter-6 case in the physical and DPD units of Table
 // 6.1 (solver/dpd/units.hpp), the fluid's viscosity, and the numbers that decide whether the
-// case is resolved: Reynolds and Mach numbers of the steady flow, u dt, the bond spring's
-// and the rates' dt. Writes nothing.
+// case is resolved: Reynolds and Mach numbers of the steady flow and of the flow this run
+// reaches, u dt, the bond spring's and the rates' dt, the memory; then a warning for each
+// refusal of the pre-flight (ctc_checks.hpp). Writes nothing.
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "app/ctc_checks.hpp"
 #include "app/ctc_scene.hpp"
 #include "dpd/units.hpp"
-#include "dpd/viscosity.hpp"
 
 namespace biofsi::app {
 
@@ -17,6 +18,16 @@ namespace {
 
 void row(const char* name, double dpd, const dpd::DpdUnits& u, dpd::Dimension d, const char* unit) {
   fmt::print("  {:<34} {:>12.6g}   {:>12.6g} {}\n", name, dpd, u.to_si(dpd, d), unit);
+}
+
+// What `biofsi ctc` would refuse, and the compressible flow it runs but warns of.
+void print_warnings(const io::Scene& scene, const ctc::CtcParameters& p, const CtcEstimate& e) {
+  for (const CtcRefusal& r : ctc_refusals(p, e))
+    fmt::print("warning: biofsi ctc refuses this scene: key '{}' = '{}' {}\n", r.key, scene.value_text(r.key), r.why);
+  if (e.transit_velocity > e.sound_speed)
+    fmt::print("warning: the flow reaches Mach {:.3g} (u / c_s above 1: the DPD fluid is compressible here, as in "
+               "Table 6.1's own case, reproductions/chapter6/README.md)\n",
+               e.transit_velocity / e.sound_speed);
 }
 
 }  // namespace
@@ -51,27 +62,36 @@ int ctc_describe_command(const CommandLine& cl) {
   row("ligand density n_l", p.bonds.ligand_density, u, dim::per_area, "1/m^2");
   row("time step dt", p.fluid.dt, u, dim::time, "s");
 
-  const double s = 0.5, n = p.fluid.number_density, eta = dpd::fan_viscosity(s, p.fluid.friction, n, p.fluid.kBT, 1.0);
-  row("viscosity eta (Fan et al.)", eta, u, dim::viscosity, "Pa s");
+  const CtcEstimate e = estimate_ctc(p);
+  const double n = p.fluid.number_density;
+  row("viscosity eta (Fan et al.)", e.viscosity, u, dim::viscosity, "Pa s");
   fmt::print("  (measured by reverse Poiseuille flow: 1.62 for the Table 6.1 fluid, validation/dpd_viscosity)\n\n");
 
-  // Steady Poiseuille flow of the driven tube and the compressibility of the DPD fluid
-  // (Groot & Warren 1997: p = n kBT + alpha a n^2, alpha = 0.101, so c_s^2 = kBT + 2 alpha a n).
-  const double R = 0.5 * p.layout.diameter, u_max = p.fluid.force_density * R * R / (4.0 * eta);
-  const double c_s = std::sqrt(p.fluid.kBT + 2.0 * 0.101 * p.fluid.repulsion * n);
-  const double nu = eta / n, spin_up = R * R / (5.78 * nu);
+  // The steady Poiseuille flow of the driven tube, which the run approaches only over the
+  // spin-up time, and the velocity the flow can reach in this run (app/ctc_checks.cpp), which
+  // decides the time step and the compressibility of the DPD fluid (Groot & Warren 1997:
+  // p = n kBT + alpha a n^2, alpha = 0.101, so c_s^2 = kBT + 2 alpha a n).
+  const double R = 0.5 * p.layout.diameter, spin_up = R * R / (5.78 * e.viscosity / n);
+  const dpd::Dimension velocity{1, -1, 0};
   fmt::print("steady flow (from rest it approaches this over R^2/(5.78 nu) = {:.3g} time units):\n", spin_up);
-  row("centreline velocity f R^2/(4 eta)", u_max, u, {1, -1, 0}, "m/s");
+  row("centreline velocity f R^2/(4 eta)", e.steady_velocity, u, velocity, "m/s");
   fmt::print("  Reynolds number n u D / eta        {:>12.4g}   (with plasma's density 1000 kg/m^3: {:.3g})\n",
-             n * u_max * p.layout.diameter / eta,
-             1000.0 * u.to_si(u_max, {1, -1, 0}) * u.to_si(p.layout.diameter, dim::length) / 1.2e-3);
-  fmt::print("  Mach number u / c_s (c_s = {:.3g})     {:>12.4g}\n", c_s, u_max / c_s);
+             n * e.steady_velocity * p.layout.diameter / e.viscosity,
+             1000.0 * u.to_si(e.steady_velocity, velocity) * u.to_si(p.layout.diameter, dim::length) / 1.2e-3);
+  fmt::print("  Mach number u / c_s (c_s = {:.3g})     {:>12.4g}\n", e.sound_speed, e.steady_velocity / e.sound_speed);
+  fmt::print("flow in this run (from rest at f/n per unit time, over the transit length and run.max_time):\n");
+  row("velocity reached u", e.transit_velocity, u, velocity, "m/s");
+  fmt::print("  Mach number u / c_s                {:>12.4g}\n", e.transit_velocity / e.sound_speed);
   fmt::print("time step checks:\n");
-  fmt::print("  u dt / r_c                         {:>12.4g}   (should be << 1)\n", u_max * p.fluid.dt);
+  fmt::print("  u dt / r_c                         {:>12.4g}   (biofsi ctc refuses above 0.1)\n", e.step_travel);
   fmt::print("  sqrt(K_s) dt (bond spring)         {:>12.4g}   (velocity Verlet is stable below 2)\n",
              std::sqrt(p.bonds.spring_constant) * p.fluid.dt);
+  fmt::print("  omega dt / cell.max_substeps       {:>12.4g}   (membrane and bonds at rest: refused from 2)\n",
+             e.fast_phase);
   fmt::print("  k_on0 dt                           {:>12.4g}   (Monte Carlo probability per step, eq. 89)\n",
              p.bonds.k_on0 * p.fluid.dt);
+  fmt::print("  particles {:.4g}, about {:.3g} bytes of the {:.3g} available\n", e.particles, e.bytes, e.memory);
+  print_warnings(scene, p, e);
   return exit_code::done;
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
+#include "app/ctc_checks.hpp"
 #include "app/ctc_scene.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
@@ -18,6 +19,7 @@ namespace biofsi::app {
 int ctc_command(const CommandLine& cl) {
   const io::Scene scene = io::Scene::load(ctc_scene_schema(), cl.scene, cl.overrides);
   const ctc::CtcParameters p = build_ctc_case(scene);
+  check_ctc_run(scene, p);
   fmt::print("biofsi ctc: {} vessel, f = {:g}, K_b = {:g}, dt = {:g}, seed {}, up to {:.0f} steps\n",
              ctc::to_string(p.vessel), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt, p.run.seed,
              p.run.max_time / p.fluid.dt);

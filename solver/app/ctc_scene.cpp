@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/format.hpp"
+
 namespace biofsi::app {
 namespace {
 
@@ -92,6 +94,17 @@ std::string scene_key_named_in(const std::string& message) {
   return ctc_scene_schema().find(key) ? key : "name";
 }
 
+// A bend whose radius is not above the vessel's radius would fold the tube onto itself; the
+// layout's own check (geometry::VesselLayout::validate) names no scene key, so it is made
+// here, against both keys: a huge vessel.diameter is then named beside the radius it beats.
+void check_bend_radii(const io::Scene& s) {
+  const double radius = 0.5 * s.real("vessel.diameter");
+  for (const char* key : {"vessel.outer_bend_radius", "vessel.middle_bend_radius"})
+    if (!(s.real(key) > radius))
+      s.fail(key, "is not above the vessel's radius, vessel.diameter / 2 = " + core::short_number(radius) +
+                      " (allowed: (vessel.diameter / 2, inf)): raise it or lower vessel.diameter");
+}
+
 }  // namespace
 
 const io::SceneSchema& ctc_scene_schema() {
@@ -149,7 +162,8 @@ ctc::CtcParameters build_ctc_case(const io::Scene& s) {
   p.run.snapshot_interval = s.real("run.snapshot_interval");
   p.run.seed = static_cast<std::uint64_t>(s.integer("run.seed"));
   p.run.equilibration_steps = s.integer("run.equilibration_steps");
-  // The cross-key ranges are validate()'s; a mesh too coarse for the receptors gets its reason.
+  check_bend_radii(s);
+  // The other cross-key ranges are validate()'s; a mesh too coarse for the receptors gets its reason.
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {

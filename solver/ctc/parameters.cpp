@@ -2,14 +2,19 @@
 
 #include "adhesion/sites.hpp"
 #include "core/checks.hpp"
+#include "membrane/energy_term.hpp"
 #include "membrane/icosphere.hpp"
+#include "membrane/membrane.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace biofsi::ctc {
 
 namespace {
+constexpr double dpd_particle_mass = 1.0;  // dpd::Parameters::mass (eq. 82: unity), of the vertices too
+
 void require(bool ok, std::string_view name, double value, std::string_view range) {
   require_in_range(ok, "ctc", name, value, range);
 }
@@ -34,6 +39,16 @@ CtcParameters small_straight_case() {
 double receptors_per_vertex(const CellParameters& cell, double receptor_density) {
   const membrane::TriangleMesh mesh = membrane::icosphere(cell.mesh_level, 0.5 * cell.diameter);
   return receptor_density * adhesion::vertex_areas(mesh.vertices(), mesh.triangle_matrix()).maxCoeff();
+}
+
+RestFrequencies cell_force_frequency_at_rest(const CtcParameters& p) {
+  const membrane::TriangleMesh mesh = membrane::icosphere(p.cell.mesh_level, 0.5 * p.cell.diameter);
+  Eigen::VectorXd rows = Eigen::VectorXd::Zero(mesh.vertex_count());
+  membrane::Membrane(mesh, p.cell.membrane).add_stiffness_bound(mesh.vertices(), rows);
+  const double K_s = p.bonds.spring_constant;
+  const double bond = p.adhesion ? membrane::spring_block_row_bound(K_s, K_s) : 0.0;
+  const auto omega = [](double row) { return std::sqrt(row / dpd_particle_mass); };
+  return {omega(rows.maxCoeff()), omega(bond), omega(rows.maxCoeff() + bond)};
 }
 
 void CtcParameters::validate() const {

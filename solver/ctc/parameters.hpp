@@ -121,6 +121,16 @@ CtcParameters small_straight_case();
 // receptor placement (adhesion::receptor_sites) needs it <= 1, i.e. a fine enough mesh.
 double receptors_per_vertex(const CellParameters& cell, double receptor_density);
 
+// An upper bound of the highest angular frequency of the sub-cycled membrane and bond forces
+// on the cell at rest (the reference sphere, one bond on its stiffest vertex when adhesion is
+// on), as CtcSystem bounds it during the run: a sub-step h is stable only for omega h < 2.
+struct RestFrequencies {
+  double membrane = 0;  // the springs, bending and constraints of the reference sphere
+  double bond = 0;      // one bond spring alone (0 without adhesion)
+  double total = 0;     // both on the stiffest vertex
+};
+RestFrequencies cell_force_frequency_at_rest(const CtcParameters& p);
+
 constexpr std::array<core::Named<VesselKind>, 2> enum_table(VesselKind) {
   return {{{VesselKind::curved, "curved"}, {VesselKind::straight, "straight"}}};
 }

@@ -7,6 +7,7 @@
 //
 // Coordinates: the DPD box is [0, L) with the vessel shifted into it; every reported position
 // is in the thesis's frame, with O (the lower wall at the start of the inlet) at the origin.
+#include <iosfwd>
 #include <memory>
 #include <vector>
 
@@ -78,6 +79,8 @@ public:
   // A ligand's position in the thesis frame and the centreline arclength nearest to it.
   Vec3 ligand_position(int ligand) const;
   double ligand_arclength(int ligand) const;
+  // A box position (as the particles hold it) in the thesis frame.
+  Vec3 to_thesis(const Vec3& box_position) const { return box_position - origin_; }
   // Distance of a point (thesis frame) from the vessel's centreline.
   double axis_offset(const Vec3& point) const;
 
@@ -90,6 +93,8 @@ public:
   double transit_length() const { return p_.run.transit_fraction * period(); }
 
 private:
+  friend void save_state(std::ostream& out, const CtcSystem& system);  // transit_state.hpp
+  friend void load_state(std::istream& in, CtcSystem& system);
   // Column k: the position or velocity (field) of vertex k's particle; index from index_by_id.
   Eigen::Matrix3Xd vertex_columns(const dpd::Particles& p, const std::vector<std::uint32_t>& index,
                                   Vec3 (dpd::Particles::*field)(std::size_t) const) const;
@@ -100,7 +105,6 @@ private:
   double cell_force_frequency(const Eigen::Matrix3Xd& wrapped) const;
   Eigen::Matrix3Xd unwrapped(const Eigen::Matrix3Xd& wrapped) const;
   void bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out);
-  Vec3 to_thesis(const Vec3& box_position) const { return box_position - origin_; }
 
   CtcParameters p_;
   Vec3 origin_;  // O in box coordinates

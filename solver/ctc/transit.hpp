@@ -12,7 +12,8 @@
 //   summary.csv      the numbers chapter 6 quotes for this case (one row, see TransitSummary)
 //   membrane.pvd + membrane_NNNN.vtp   membrane snapshots for ParaView (Fig. 6.2)
 // A progress line with the ETA goes to stderr when it is a terminal. A run that goes
-// unstable (a spring beyond its maximum length, a non-finite position) throws
+// unstable (a spring beyond its maximum length, a non-finite position, a watchdog of
+// transit_watchdog.hpp: a particle too fast for the step, a leak) throws
 // std::runtime_error naming the time, the cause and the parameters involved; what was
 // written up to then stays.
 // run_transit wires its parts: transit_loop.hpp (the steps and the StepPolicy that may stop

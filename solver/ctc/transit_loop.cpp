@@ -7,21 +7,27 @@
 
 #include <fmt/format.h>
 
+#include "ctc/transit_watchdog.hpp"
+
 namespace biofsi::ctc {
 
 namespace {
 
 std::string describe_state(const CtcSystem& system) {
   const CtcParameters& p = system.parameters();
-  return fmt::format("t = {:g} (step {}), dt = {:g}, f = {:g}, K_b = {:g}, mu0 = {:g}, K_s = {:g}", system.time(),
-                     system.step_count(), p.fluid.dt, p.fluid.force_density, p.cell.membrane.bending_stiffness,
-                     p.cell.membrane.wlc.shear_modulus, p.bonds.spring_constant);
+  return fmt::format("{}, dt = {:g}, f = {:g}, K_b = {:g}, mu0 = {:g}, K_s = {:g}", step_and_time(system), p.fluid.dt,
+                     p.fluid.force_density, p.cell.membrane.bending_stiffness, p.cell.membrane.wlc.shear_modulus,
+                     p.bonds.spring_constant);
 }
 
-void sample(const CtcSystem& system, const CellState& c, TransitSampler& sampler, TransitWriters& writers) {
-  writers.write_sample(sampler.sample(c));
+// Written first, then checked: what the run saw when it broke stays in series.csv and leaks.csv.
+void sample(const CtcSystem& system, const CellState& c, TransitSampler& sampler, TransitWriters& writers,
+            const TransitWatchdog& watchdog) {
+  const CellSample s = sampler.sample(c);
+  writers.write_sample(s);
   if (!c.centre.allFinite() || !c.velocity.allFinite())
     throw std::runtime_error("ctc: the cell's centre or velocity is not finite at " + describe_state(system));
+  watchdog.after_sample(s);
 }
 
 }  // namespace
@@ -38,19 +44,21 @@ TransitSchedule TransitSchedule::of(const CtcSystem& system) {
 
 TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, TransitSampler& sampler,
                          TransitWriters& writers, StepPolicy& policy, io::ProgressLine& progress) {
+  const TransitWatchdog watchdog(system);
   TransitOutcome o{false, false, sampler.initial()};
-  sample(system, o.last, sampler, writers);
+  sample(system, o.last, sampler, writers, watchdog);
   if (schedule.snapshot_every) writers.write_snapshot();
   try {
     for (long n = 1; n <= schedule.max_steps; ++n) {
       system.step();
       sampler.count_step();
       writers.write_bond_events();
+      watchdog.after_step();
       o.interrupted = policy.stop_now();  // read once: this step then ends the run like the last one
       const bool last = n == schedule.max_steps || o.interrupted;
       if (n % schedule.sample_every == 0 || last) {
         o.last = cell_state_now(system);
-        sample(system, o.last, sampler, writers);
+        sample(system, o.last, sampler, writers, watchdog);
         if (o.last.travelled >= schedule.length) o.finished = true;
       }
       if (schedule.snapshot_every && (n % schedule.snapshot_every == 0 || o.finished || last)) writers.write_snapshot();
@@ -58,7 +66,9 @@ TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, Tra
       if (o.finished || o.interrupted) break;
     }
   } catch (const std::domain_error& e) {  // a WLC spring reached l_max, a degenerate triangle, ...
-    throw std::runtime_error(std::string("ctc: membrane unstable (") + e.what() + ") at " + describe_state(system));
+    throw std::runtime_error(std::string("ctc: membrane unstable (") + e.what() + ") at " + describe_state(system) +
+                             ", with cell.max_substeps = " + std::to_string(system.parameters().cell.max_substeps) +
+                             " sub-steps: raise cell.max_substeps or lower fluid.dt");
   }
   return o;
 }

@@ -44,7 +44,8 @@ struct TransitOutcome {
 };
 
 // Samples (and snapshots) the initial state, then steps until the end. Throws
-// std::runtime_error naming the time, the cause and the parameters when the run goes unstable.
+// std::runtime_error naming the time, the cause and the parameters when the run goes unstable:
+// the membrane's own failures and the watchdogs of transit_watchdog.hpp.
 TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, TransitSampler& sampler,
                          TransitWriters& writers, StepPolicy& policy, io::ProgressLine& progress);
 

@@ -2,6 +2,7 @@
 // What a transit measures (ctc/transit.hpp): after every step the membrane sub-steps and the
 // bond number (the time average, the histogram, the formation sites), and at every sample
 // the cell (centre, velocity, shape, leaks, wall contact) with the extremes the summary quotes.
+#include <iosfwd>
 #include <map>
 #include <vector>
 
@@ -45,6 +46,8 @@ public:
   void summarise(TransitSummary& out) const;
 
 private:
+  friend void save_state(std::ostream& out, const TransitSampler& sampler);  // transit_state.hpp
+  friend void load_state(std::istream& in, TransitSampler& sampler);
   const CtcSystem& system_;
   CellState initial_;
   std::map<int, long> steps_with_;  // bond number -> steps

@@ -104,6 +104,23 @@ public:
   long neighbour_list_builds() const { return builds_; }
   const NeighbourList& neighbour_list() const { return list_; }
 
+  // Everything between two steps that decides the next ones (simulation_state.cpp): with it a
+  // fresh Simulation of the same box, parameters and hooks continues bit for bit. The
+  // neighbour list is not stored: it is rebuilt from the positions of its last build, in the
+  // same particle order, which gives the same pairs in the same order.
+  struct Resumable {
+    Particles particles;                         // present order, forces at the present positions
+    std::vector<double> list_x, list_y, list_z;  // positions at the last neighbour-list build
+    Eigen::Matrix3Xd fast_x, fast_f;             // the fast forces' last positions and forces
+    double largest_move2 = 0.0;
+    long step = 0, builds = 0;
+    int last_substeps = 0, most_substeps = 0;
+    bool fast_forces_current = false;
+  };
+  // Only between steps, after at least one (the forces are current).
+  Resumable resumable() const;
+  void resume(Resumable state);
+
 private:
   void advance_positions();
   void finish_velocities();

@@ -4,7 +4,9 @@
 
 #include <boost/program_options.hpp>
 #include <fstream>
+#include <iterator>
 #include <set>
+#include <sstream>
 
 #include "io/scene_values.hpp"
 
@@ -43,8 +45,12 @@ private:
 
   void read_file() {
     if (std::filesystem::is_directory(scene_.file_)) fail(file_prefix_, "is a folder, not a scene file");
-    std::ifstream in(scene_.file_);
-    if (!in) fail(file_prefix_, "cannot open the file");
+    std::ifstream file(scene_.file_);
+    if (!file) fail(file_prefix_, "cannot open the file");
+    text_.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    // A UTF-8 byte order mark (some editors write one) is no part of the first line.
+    if (text_.rfind(utf8_bom, 0) == 0) text_.erase(0, utf8_bom.size());
+    std::istringstream in(text_);
     // Every key is declared as a string: the typed checks are ours, so that the
     // messages name the key, the value and the allowed range.
     po::options_description description;
@@ -70,7 +76,7 @@ private:
 
   // Boost reports the offending text only; find its line number for the message.
   std::string malformed_line_message(const std::string& text) const {
-    std::ifstream in(scene_.file_);
+    std::istringstream in(text_);
     int number = 0;
     for (std::string line; std::getline(in, line);) {
       ++number;
@@ -114,8 +120,10 @@ private:
     return "missing required key '" + spec.key + "' (" + what + ": " + spec.help + ")";
   }
 
+  static constexpr std::string_view utf8_bom = "\xEF\xBB\xBF";
   Scene scene_;
   std::string file_prefix_;
+  std::string text_;  // the file's contents, without a byte order mark
   std::map<std::string, Raw> raw_;
   std::set<std::string> overridden_;
 };

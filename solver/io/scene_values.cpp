@@ -89,13 +89,13 @@ SceneValue parse_value(const KeySpec& spec, const std::string& text) {
   switch (spec.type) {
   case KeyType::real: {
     const auto x = parse_real(text);
-    if (!x) throw ValueProblem{"is not a real number"};
+    if (!x) throw ValueProblem{"is not a real number: allowed " + spec.range.describe()};
     check_range(spec, *x);
     return *x;
   }
   case KeyType::integer: {
     const auto n = parse_whole<long>(text);
-    if (!n) throw ValueProblem{"is not an integer"};
+    if (!n) throw ValueProblem{"is not an integer: allowed " + spec.range.describe()};
     check_range(spec, static_cast<double>(*n));
     return *n;
   }

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <string>
 
 #include "core/format.hpp"
@@ -27,6 +29,19 @@ CostEstimate estimate_cost(std::array<long, 3> cells, double steps, double bytes
 
 double physical_memory_bytes() {
   return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+}
+
+double available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  double total = 0;
+  for (std::string name; in >> name;) {
+    double kib = 0;
+    if (!(in >> kib)) break;
+    if (name == "MemAvailable:") return kib * 1024.0;
+    if (name == "MemTotal:") total = kib * 1024.0;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return total > 0 ? total : physical_memory_bytes();
 }
 
 void check_tau(double tau, double tau_min) {

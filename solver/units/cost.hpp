@@ -20,6 +20,9 @@ CostEstimate estimate_cost(std::array<long, 3> cells, double steps, double bytes
 
 // sysconf(_SC_PHYS_PAGES) * sysconf(_SC_PAGE_SIZE).
 double physical_memory_bytes();
+// What a new run may take: MemAvailable of /proc/meminfo (free memory plus what the kernel can
+// reclaim), else MemTotal, else physical_memory_bytes() where /proc is not there.
+double available_memory_bytes();
 
 // tau must exceed tau_min (> 0.5: near 0.5 BGK is unstable).
 void check_tau(double tau, double tau_min = 0.5 + 1e-3);

@@ -49,6 +49,28 @@ group_ctc() {
   expect_bad ctc_too_big_cell "key 'cell.diameter'" ctc "$c/too_big_cell.ini"
   expect_bad ctc_coarse_mesh "key 'cell.mesh_level' = '3' is too coarse" ctc "$c/coarse_mesh.ini"
   expect_bad ctc_unknown_key "unknown key 'cell.bendng' (did you mean 'cell.bending'?)" ctc "$c/small.ini" --set cell.bendng=1
+  expect_bad ctc_not_a_number "key 'fluid.dt' = 'fast' is not a real number: allowed [1e-06, 0.01]" ctc "$c/small.ini" \
+    --set fluid.dt=fast
+  # A vessel wider than its bends names the bend radius and the diameter, not the key 'name'.
+  expect_bad ctc_huge_diameter "key 'vessel.outer_bend_radius' = '5' is not above the vessel's radius, vessel.diameter / 2" \
+    ctc "$c/small.ini" --set vessel.diameter=1e9
+  # The pre-flight (app/ctc_checks.cpp): memory, the flow's travel per step, the membrane's stiffness.
+  expect_bad ctc_dense_fluid "key 'fluid.number_density' = '1e+05' needs" ctc "$c/small.ini" --set fluid.number_density=1e5
+  expect_bad ctc_wide_vessel "bytes this machine has available (allowed: vessel.diameter at most" ctc "$c/small.ini" \
+    --set vessel.diameter=1000 --set vessel.outer_bend_radius=2000 --set vessel.middle_bend_radius=2000
+  expect_bad ctc_fast_flow "key 'flow.force_density' = '1e+07' drives the flow to u =" ctc "$c/small.ini" \
+    --set flow.force_density=1e7
+  expect_bad ctc_stiff_membrane "key 'cell.shear_modulus' = '1e+15' makes the stiffest membrane vertex's frequency" \
+    ctc "$c/small.ini" --set cell.shear_modulus=1e15
+  # ctc-describe warns of what the pre-flight refuses (and exits 0); a byte order mark is no key.
+  if "$biofsi" ctc-describe "$c/small.ini" --set flow.force_density=1e7 >"$work/out" 2>"$work/err" \
+     && grep -q "^warning: biofsi ctc refuses this scene: key 'flow.force_density'" "$work/out"; then
+    pass "ctc-describe warns"
+  else fail "ctc-describe warns: $(head -c 300 "$work/err") $(grep warning "$work/out")"; fi
+  printf '\xEF\xBB\xBF' | cat - "$c/small.ini" >"$work/bom.ini"
+  if "$biofsi" ctc-describe "$work/bom.ini" >"$work/out" 2>"$work/err" && ! grep -q warning "$work/out"; then
+    pass "ctc scene with a byte order mark"
+  else fail "ctc byte order mark: $(head -c 300 "$work/err")"; fi
   # ctc-describe converts Table 6.1 both ways and writes nothing: f = 30 is 1.284e5 N/m^3.
   if (cd "$work" && "$biofsi" ctc-describe "$c/small.ini" >"$work/out" 2>"$work/err") \
      && grep -q "force density f .* 128400 N/m^3" "$work/out" && grep -q "Mach number" "$work/out" \

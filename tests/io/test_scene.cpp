@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 
 #include "io/scene.hpp"
@@ -74,7 +75,8 @@ TEST(SceneErrors, BadOverridesNameTheOverrideInsteadOfTheFile) {
       {{"fluid.tua=1"}, "--set fluid.tua=1: unknown key 'fluid.tua' (did you mean 'fluid.tau'?)"},
       {{"fluid.tau"}, "--set fluid.tau: expected key=value"},
       {{"=3"}, "--set =3: expected key=value"},
-      {{"domain.nx = 1.5"}, "--set domain.nx = 1.5: key 'domain.nx' = '1.5' is not an integer"},
+      {{"domain.nx = 1.5"}, "--set domain.nx = 1.5: key 'domain.nx' = '1.5' is not an integer: allowed [1, inf)"},
+      {{"fluid.tau=fast"}, "--set fluid.tau=fast: key 'fluid.tau' = 'fast' is not a real number: allowed (0.5, inf)"},
       {{"collision.model=trt"}, "--set collision.model=trt: key 'collision.model' = 'trt' is not one of: bgk, mrt"},
       {{"title=a # b"}, "--set title=a # b: key 'title' = 'a # b' cannot contain '#' or a line break"},
       {{"fluid.tau=0.9", "fluid.tau=1.0"}, "--set fluid.tau=1.0: key 'fluid.tau' is set twice by --set"},
@@ -175,6 +177,19 @@ TEST(Scene, TypedValuesDefaultsAndOverrides) {
   EXPECT_FALSE(s.given("output.every") || s.given("forcing.phase"));
   EXPECT_THROW(s.real("domain.nx"), std::logic_error);   // wrong type: a caller bug
   EXPECT_THROW(s.integer("no.such"), std::logic_error);  // undeclared
+}
+
+// Some editors begin a UTF-8 file with a byte order mark: it is not part of the first key.
+TEST(Scene, AByteOrderMarkIsNotPartOfTheFirstLine) {
+  const TempDir dir;
+  const auto file = dir.path() / "bom.ini";
+  const std::string channel = testing::read_text(testing::source_dir() / "scenes" / "channel.ini");
+  std::ofstream(file) << "\xEF\xBB\xBF" << channel;
+  const auto plain = dir.path() / "plain.ini";
+  std::ofstream(plain) << channel;
+  EXPECT_EQ(Scene::load(channel_schema(), file).integer("domain.nx"),
+            Scene::load(channel_schema(), plain).integer("domain.nx"));
+  EXPECT_EQ(Scene::load(channel_schema(), file).text("title"), "oscillating channel, Table 4.1 baseline");
 }
 
 TEST(Scene, OverrideReplacesTheFileValue) {

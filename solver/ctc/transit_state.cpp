@@ -1,0 +1,169 @@
+#include "ctc/transit_state.hpp"
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace biofsi::ctc {
+namespace {
+
+constexpr std::uint64_t system_magic = 0x31'53'54'41'54'53'43'54ULL;   // "TCSTATS1"
+constexpr std::uint64_t sampler_magic = 0x31'4D'41'53'43'54'43'54ULL;  // "TCTCSAM1"
+
+[[noreturn]] void corrupt(const std::string& what) { throw std::runtime_error("ctc state: " + what); }
+
+// Plain values as their bytes: a double read back is the same double, bit for bit.
+template <class T>
+void put(std::ostream& out, const T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.write(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+template <class T>
+T get(std::istream& in) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  T value{};
+  if (!in.read(reinterpret_cast<char*>(&value), sizeof value)) corrupt("the stream ends early");
+  return value;
+}
+
+template <class T>
+void put_vector(std::ostream& out, const std::vector<T>& v) {
+  put<std::uint64_t>(out, v.size());
+  out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+
+template <class T>
+std::vector<T> get_vector(std::istream& in) {
+  const auto n = get<std::uint64_t>(in);
+  if (n > (std::uint64_t(1) << 36)) corrupt("a length of " + std::to_string(n) + " is not plausible");
+  std::vector<T> v(n);
+  if (!in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
+    corrupt("the stream ends early");
+  return v;
+}
+
+void put_matrix(std::ostream& out, const Eigen::Matrix3Xd& m) {
+  put_vector(out, std::vector<double>(m.data(), m.data() + m.size()));
+}
+
+Eigen::Matrix3Xd get_matrix(std::istream& in) {
+  const std::vector<double> v = get_vector<double>(in);
+  if (v.size() % 3) corrupt("a 3 x n matrix of " + std::to_string(v.size()) + " numbers");
+  return Eigen::Map<const Eigen::Matrix3Xd>(v.data(), 3, static_cast<Eigen::Index>(v.size() / 3));
+}
+
+void put_particles(std::ostream& out, const dpd::Particles& p) {
+  for (const auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz}) put_vector(out, *v);
+  put_vector(out, p.type);
+  put_vector(out, p.frozen);
+  put_vector(out, p.id);
+}
+
+dpd::Particles get_particles(std::istream& in) {
+  dpd::Particles p;
+  for (auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz}) *v = get_vector<double>(in);
+  p.type = get_vector<int>(in);
+  p.frozen = get_vector<std::uint8_t>(in);
+  p.id = get_vector<std::uint32_t>(in);
+  for (const auto* v : {&p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.fx, &p.fy, &p.fz})
+    if (v->size() != p.x.size()) corrupt("particle arrays of different lengths");
+  if (p.type.size() != p.x.size() || p.frozen.size() != p.x.size() || p.id.size() != p.x.size())
+    corrupt("particle arrays of different lengths");
+  return p;
+}
+
+void expect(std::istream& in, std::uint64_t value, const char* what) {
+  const auto found = get<std::uint64_t>(in);
+  if (found != value) corrupt(std::string(what) + " " + std::to_string(found) + ", expected " + std::to_string(value));
+}
+
+// Eigen vectors are not trivially copyable: their three doubles one by one.
+void put_vec3(std::ostream& out, const Vec3& v) { put(out, v.x()), put(out, v.y()), put(out, v.z()); }
+
+Vec3 get_vec3(std::istream& in) {
+  const double x = get<double>(in), y = get<double>(in);
+  return {x, y, get<double>(in)};
+}
+
+void put_cell(std::ostream& out, const CellState& c) {
+  put_vec3(out, c.centre), put_vec3(out, c.velocity), put(out, c.area), put(out, c.volume), put(out, c.travelled);
+}
+
+CellState get_cell(std::istream& in) {
+  CellState c;
+  c.centre = get_vec3(in), c.velocity = get_vec3(in);
+  c.area = get<double>(in), c.volume = get<double>(in), c.travelled = get<double>(in);
+  return c;
+}
+
+}  // namespace
+
+void save_state(std::ostream& out, const CtcSystem& s) {
+  put(out, system_magic);
+  put<std::uint64_t>(out, s.particle_count());
+  put<std::uint64_t>(out, s.vertex_ids_.size());
+  const dpd::Simulation::Resumable d = s.sim_->resumable();
+  put_particles(out, d.particles);
+  for (const auto* v : {&d.list_x, &d.list_y, &d.list_z}) put_vector(out, *v);
+  put_matrix(out, d.fast_x), put_matrix(out, d.fast_f);
+  put(out, d.largest_move2), put(out, d.step), put(out, d.builds);
+  put(out, d.last_substeps), put(out, d.most_substeps), put(out, d.fast_forces_current);
+  put_vec3(out, s.anchor_), put(out, s.contacts_), put(out, s.pinned_);
+  std::vector<adhesion::Bond> bonds;
+  if (s.bonds_) bonds = s.bonds_->bonds();
+  put_vector(out, bonds);
+  if (!out) throw std::runtime_error("ctc state: the stream could not be written");
+}
+
+void load_state(std::istream& in, CtcSystem& s) {
+  expect(in, system_magic, "a system state of format");
+  expect(in, s.particle_count(), "a system of particles");
+  expect(in, s.vertex_ids_.size(), "a membrane of vertices");
+  if (s.step_count() != 0 || (s.bonds_ && s.bonds_->bond_count() != 0))
+    throw std::logic_error("ctc state: load_state needs a freshly built system");
+  dpd::Simulation::Resumable d;
+  d.particles = get_particles(in);
+  for (auto* v : {&d.list_x, &d.list_y, &d.list_z}) *v = get_vector<double>(in);
+  d.fast_x = get_matrix(in), d.fast_f = get_matrix(in);
+  d.largest_move2 = get<double>(in), d.step = get<long>(in), d.builds = get<long>(in);
+  d.last_substeps = get<int>(in), d.most_substeps = get<int>(in), d.fast_forces_current = get<bool>(in);
+  s.anchor_ = get_vec3(in), s.contacts_ = get<long>(in), s.pinned_ = get<long>(in);
+  const std::vector<adhesion::Bond> bonds = get_vector<adhesion::Bond>(in);
+  if (!bonds.empty() && !s.bonds_) corrupt("bonds saved from a run with adhesion");
+  for (const adhesion::Bond& b : bonds) s.bonds_->form_bond(b.receptor, b.ligand, b.formed_step);
+  s.sim_->resume(std::move(d));
+  s.events_ = {};
+}
+
+void save_state(std::ostream& out, const TransitSampler& s) {
+  put(out, sampler_magic);
+  put_cell(out, s.initial_);
+  put<std::uint64_t>(out, s.steps_with_.size());
+  for (const auto& [bonds, steps] : s.steps_with_) put(out, bonds), put(out, steps);
+  put_vector(out, s.formation_arclengths_);
+  put(out, s.bond_steps_), put(out, s.substep_sum_), put(out, s.interval_substeps_), put(out, s.max_bonds_);
+  put(out, s.max_area_expansion_), put(out, s.min_volume_ratio_), put(out, s.max_height_);
+  put(out, s.max_axis_offset_), put(out, s.max_contact_area_), put(out, s.max_leaks_);
+  if (!out) throw std::runtime_error("ctc state: the stream could not be written");
+}
+
+void load_state(std::istream& in, TransitSampler& s) {
+  expect(in, sampler_magic, "a sampler state of format");
+  s.initial_ = get_cell(in);
+  s.steps_with_.clear();
+  for (auto n = get<std::uint64_t>(in); n > 0; --n) {
+    const int bonds = get<int>(in);
+    s.steps_with_[bonds] = get<long>(in);
+  }
+  s.formation_arclengths_ = get_vector<double>(in);
+  s.bond_steps_ = get<double>(in), s.substep_sum_ = get<double>(in);
+  s.interval_substeps_ = get<int>(in), s.max_bonds_ = get<int>(in);
+  s.max_area_expansion_ = get<double>(in), s.min_volume_ratio_ = get<double>(in), s.max_height_ = get<double>(in);
+  s.max_axis_offset_ = get<double>(in), s.max_contact_area_ = get<double>(in), s.max_leaks_ = get<int>(in);
+}
+
+}  // namespace biofsi::ctc
