@@ -41,10 +41,11 @@ po::options_description options_for(const Subcommand& sub) {
   if (sub.takes_scene)
     o.add_options()("scene", po::value<std::string>(), "scene file (INI)")(
         "set", po::value<std::vector<std::string>>()->composing(), "override one scene key: --set key=value");
+  if (sub.command == Command::cilium || sub.command == Command::ctc)
+    o.add_options()("resume", po::value<std::string>(), "continue the run in this folder from its last checkpoint");
   if (sub.command == Command::cilium)
-    o.add_options()("resume", po::value<std::string>(), "continue the run in this folder from its last checkpoint")(
-        "from", po::value<std::string>(),
-        "warm start: begin from this run's last whole cycle (same case, another resolution or tau)")(
+    o.add_options()("from", po::value<std::string>(),
+                    "warm start: begin from this run's last whole cycle (same case, another resolution or tau)")(
         "plan", "print the run's size and cost (a 'plan:' line) and stop: no run folder is made");
   if (sub.takes_run_options)
     o.add_options()("results", po::value<std::string>()->default_value("results"), "results root folder")(
@@ -117,6 +118,8 @@ std::string usage_text() {
        "      print every key of a cilium scene\n"
        "  biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]\n"
        "      one chapter-6 case: a tumor cell's transit through the curved or straight vessel (DPD)\n"
+       "  biofsi ctc --resume RUN_DIR [--set run.checkpoint_every=N]\n"
+       "      continue an interrupted chapter-6 run from its checkpoint (bit for bit)\n"
        "  biofsi ctc-describe SCENE.ini [--set key=value ...]\n"
        "      the case in physical and DPD units (Table 6.1), the fluid viscosity, Re, Mach and time-step checks\n"
        "  biofsi ctc-keys\n"

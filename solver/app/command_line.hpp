@@ -9,6 +9,7 @@
 //   biofsi cilium SCENE.ini --plan [--set key=value ...]
 //   biofsi cilium-keys
 //   biofsi ctc SCENE.ini [--set key=value ...] [--results DIR] [--run-id ID]
+//   biofsi ctc --resume RUN_DIR [--set run.checkpoint_every=N]
 //   biofsi ctc-describe SCENE.ini [--set key=value ...]
 //   biofsi ctc-keys
 //   biofsi help | --help | --version
@@ -28,7 +29,7 @@ struct CommandLine {
   std::vector<std::string> overrides;  // --set key=value, in order
   std::filesystem::path results = "results";
   std::optional<std::string> run_id;
-  std::optional<std::filesystem::path> resume;  // biofsi cilium --resume RUN_DIR
+  std::optional<std::filesystem::path> resume;  // biofsi cilium|ctc --resume RUN_DIR
   std::optional<std::filesystem::path> from;    // biofsi cilium --from RUN_DIR (a warm start)
   bool plan = false;                            // biofsi cilium --plan: print the cost, run nothing
 };

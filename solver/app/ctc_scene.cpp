@@ -80,6 +80,10 @@ io::SceneSchema make_schema() {
       .integer("run.seed", 1, "", "seed of the DPD noise, the receptor/ligand placement and the bonds",
                Range::at_least(0))
       .integer("run.equilibration_steps", 500, "", "steps of the periodic fluid snapshot that fills the vessel",
+               Range::at_least(0))
+      .integer("run.checkpoint_every", ctc::RunControl{}.checkpoint_every, "steps",
+               "checkpoint/ctc_state.bin every this many steps, for `biofsi ctc --resume` (0: only when "
+               "SIGINT/SIGTERM stops the run)",
                Range::at_least(0));
   return s;
 }
@@ -162,6 +166,7 @@ ctc::CtcParameters build_ctc_case(const io::Scene& s) {
   p.run.snapshot_interval = s.real("run.snapshot_interval");
   p.run.seed = static_cast<std::uint64_t>(s.integer("run.seed"));
   p.run.equilibration_steps = s.integer("run.equilibration_steps");
+  p.run.checkpoint_every = s.integer("run.checkpoint_every");
   check_bend_radii(s);
   // The other cross-key ranges are validate()'s; a mesh too coarse for the receptors gets its reason.
   try {

@@ -99,6 +99,9 @@ struct RunControl {
   double snapshot_interval = 0.5;  // membrane VTK every this much time (0: none)
   std::uint64_t seed = 1;          // DPD random numbers, receptor and ligand placement, bonds
   long equilibration_steps = 500;  // of the periodic snapshot that fills the vessel
+  // A checkpoint (ctc/transit_checkpoint.hpp) every this many steps (0: only when a signal stops
+  // the run): 500 steps of the quick chapter-6 runs (0.25-0.8 s each) are 2-7 minutes lost at most.
+  long checkpoint_every = 500;
 };
 
 struct CtcParameters {

@@ -11,6 +11,11 @@
 //   bond_histogram.csv  fraction of the steps spent with each bond number (Fig. 6.4b/6.6d)
 //   summary.csv      the numbers chapter 6 quotes for this case (one row, see TransitSummary)
 //   membrane.pvd + membrane_NNNN.vtp   membrane snapshots for ParaView (Fig. 6.2)
+//   checkpoint/ctc_state.bin  the state every run.checkpoint_every steps and when a signal
+//                    stops the run, for `biofsi ctc --resume` (transit_checkpoint.hpp); at the
+//                    end, a header saying the run ended
+// A run begun from a checkpoint (TransitStart::resumed) continues the tables cut back to it and
+// writes what the uninterrupted run would have, bit for bit (but the wall time, `seconds`).
 // A progress line with the ETA goes to stderr when it is a terminal. A run that goes
 // unstable (a spring beyond its maximum length, a non-finite position, a watchdog of
 // transit_watchdog.hpp: a particle too fast for the step, a leak) throws
@@ -18,6 +23,7 @@
 // written up to then stays.
 // run_transit wires its parts: transit_loop.hpp (the steps and the StepPolicy that may stop
 // them), transit_samplers.hpp (what is measured), transit_writers.hpp (what is written).
+#include <cstdint>
 #include <filesystem>
 
 #include "ctc/parameters.hpp"
@@ -39,13 +45,16 @@ struct TransitSummary {
   double max_height = 0;        // max centre height z above O
   double max_axis_offset = 0;   // max distance of the centre from the centreline
   double max_contact_area = 0;  // max membrane area within d_on of the wall
-  double seconds = 0;           // wall time
+  double seconds = 0;           // wall time (of this invocation, when resumed)
   double mean_substeps = 0;     // membrane sub-steps per DPD step (adaptive: CellParameters)
   int max_substeps = 0;
   long steps = 0;
   std::size_t particles = 0;
 };
 
-TransitSummary run_transit(const CtcParameters& parameters, const std::filesystem::path& directory);
+struct TransitStart;  // transit_loop.hpp
+
+// `fingerprint`: of the case, written into the checkpoints (transit_checkpoint.hpp).
+TransitSummary run_transit(TransitStart& start, const std::filesystem::path& directory, std::uint64_t fingerprint);
 
 }  // namespace biofsi::ctc

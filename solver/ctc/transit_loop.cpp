@@ -42,26 +42,44 @@ TransitSchedule TransitSchedule::of(const CtcSystem& system) {
   return s;
 }
 
+TransitStart TransitStart::fresh(const CtcParameters& parameters) {
+  TransitStart start;
+  start.system = std::make_unique<CtcSystem>(parameters);
+  start.sampler = std::make_unique<TransitSampler>(*start.system);
+  return start;
+}
+
 TransitOutcome run_steps(CtcSystem& system, const TransitSchedule& schedule, TransitSampler& sampler,
                          TransitWriters& writers, StepPolicy& policy, io::ProgressLine& progress) {
   const TransitWatchdog watchdog(system);
-  TransitOutcome o{false, false, sampler.initial()};
-  sample(system, o.last, sampler, writers, watchdog);
-  if (schedule.snapshot_every) writers.write_snapshot();
+  const long first = system.step_count();  // 0, or the step of the checkpoint it was loaded from
+  TransitOutcome o{false, false, first >= schedule.max_steps, sampler.initial()};
+  const auto take_sample = [&] {
+    o.last = cell_state_now(system);
+    sample(system, o.last, sampler, writers, watchdog);
+    if (o.last.travelled >= schedule.length) o.finished = true;
+  };
+  if (first == 0) {
+    sample(system, o.last, sampler, writers, watchdog);
+    if (schedule.snapshot_every) writers.write_snapshot();
+  }
   try {
-    for (long n = 1; n <= schedule.max_steps; ++n) {
+    for (long n = first + 1; n <= schedule.max_steps; ++n) {
       system.step();
       sampler.count_step();
       writers.write_bond_events();
       watchdog.after_step();
       o.interrupted = policy.stop_now();  // read once: this step then ends the run like the last one
-      const bool last = n == schedule.max_steps || o.interrupted;
-      if (n % schedule.sample_every == 0 || last) {
-        o.last = cell_state_now(system);
-        sample(system, o.last, sampler, writers, watchdog);
-        if (o.last.travelled >= schedule.length) o.finished = true;
+      const bool last = n == schedule.max_steps, sampled = n % schedule.sample_every == 0 || last;
+      if (sampled) take_sample();
+      o.ended = o.finished || last;
+      const bool snapshot = schedule.snapshot_every && (n % schedule.snapshot_every == 0 || o.ended);
+      if (snapshot) writers.write_snapshot();
+      if (!o.ended) policy.at_rest(n, o.interrupted);
+      if (o.interrupted && !o.ended) {  // a stop samples and snapshots its step like the last one
+        if (!sampled) take_sample();
+        if (schedule.snapshot_every && !snapshot) writers.write_snapshot();
       }
-      if (schedule.snapshot_every && (n % schedule.snapshot_every == 0 || o.finished || last)) writers.write_snapshot();
       progress.update(static_cast<std::uint64_t>(n));
       if (o.finished || o.interrupted) break;
     }

@@ -1,6 +1,7 @@
 #include "ctc/transit_writers.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -8,8 +9,39 @@
 
 namespace biofsi::ctc {
 
-SnapshotWriter::SnapshotWriter(const std::filesystem::path& directory, const CtcSystem& system)
-    : directory_(directory), pvd_(directory / "membrane.pvd") {
+namespace {
+
+const std::filesystem::path pvd_name = "membrane.pvd";
+
+io::PvdCollection snapshot_collection(const std::filesystem::path& directory, std::uint64_t written) {
+  return written ? io::PvdCollection::reopen(directory / pvd_name, written) : io::PvdCollection(directory / pvd_name);
+}
+
+io::CsvMode mode(const std::optional<WrittenSoFar>& resumed) {
+  return resumed ? io::CsvMode::append : io::CsvMode::truncate;
+}
+
+}  // namespace
+
+void check_cut_back(const std::filesystem::path& directory, const WrittenSoFar& written) {
+  for (std::size_t k = 0; k < written.tables.size(); ++k) {
+    const std::filesystem::path file = directory / written.tables[k];
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(file, error);
+    if (error || bytes < written.table_bytes[k])
+      throw std::runtime_error(file.string() + " holds " + (error ? "nothing" : std::to_string(bytes) + " bytes") +
+                               ", the checkpoint counted " + std::to_string(written.table_bytes[k]));
+  }
+  if (written.snapshots) snapshot_collection(directory, written.snapshots);
+}
+
+void cut_back(const std::filesystem::path& directory, const WrittenSoFar& written) {
+  for (std::size_t k = 0; k < written.tables.size(); ++k)
+    std::filesystem::resize_file(directory / written.tables[k], written.table_bytes[k]);
+}
+
+SnapshotWriter::SnapshotWriter(const std::filesystem::path& directory, const CtcSystem& system, std::uint64_t written)
+    : directory_(directory), pvd_(snapshot_collection(directory, written)), count_(written) {
   for (const auto& t : system.membrane().mesh().triangles()) mesh_.triangles.push_back({t[0], t[1], t[2]});
 }
 
@@ -33,31 +65,46 @@ void SnapshotWriter::write(const CtcSystem& system) {
   pvd_.add(system.time(), directory_ / name);
 }
 
-TransitWriters::TransitWriters(const std::filesystem::path& directory, const CtcSystem& system)
-    : system_(system), series_(directory / "series.csv", {"time",
-                                                          "x",
-                                                          "y",
-                                                          "z",
-                                                          "vx",
-                                                          "vy",
-                                                          "vz",
-                                                          "speed",
-                                                          "travelled",
-                                                          "axis_offset",
-                                                          "bonds",
-                                                          "area",
-                                                          "volume",
-                                                          "area_ratio",
-                                                          "volume_ratio",
-                                                          "leaks",
-                                                          "substeps",
-                                                          "contact_area",
-                                                          "receptors_in_reach",
-                                                          "min_wall_distance"}),
-      events_(directory / "bond_events.csv",
-              {"time", "formed", "receptor", "ligand", "ligand_x", "ligand_y", "ligand_z", "ligand_arclength"}),
-      leaks_(directory / "leaks.csv", {"time", "x", "y", "z", "type", "membrane_distance", "wall_distance"}),
-      snapshots_(directory, system) {}
+TransitWriters::TransitWriters(const std::filesystem::path& directory, const CtcSystem& system,
+                               const std::optional<WrittenSoFar>& resumed)
+    : system_(system), series_(directory / WrittenSoFar::tables[0],
+                               {"time",
+                                "x",
+                                "y",
+                                "z",
+                                "vx",
+                                "vy",
+                                "vz",
+                                "speed",
+                                "travelled",
+                                "axis_offset",
+                                "bonds",
+                                "area",
+                                "volume",
+                                "area_ratio",
+                                "volume_ratio",
+                                "leaks",
+                                "substeps",
+                                "contact_area",
+                                "receptors_in_reach",
+                                "min_wall_distance"},
+                               {}, mode(resumed)),
+      events_(directory / WrittenSoFar::tables[1],
+              {"time", "formed", "receptor", "ligand", "ligand_x", "ligand_y", "ligand_z", "ligand_arclength"}, {},
+              mode(resumed)),
+      leaks_(directory / WrittenSoFar::tables[2], {"time", "x", "y", "z", "type", "membrane_distance", "wall_distance"},
+             {}, mode(resumed)),
+      snapshots_(directory, system, resumed ? resumed->snapshots : 0) {}
+
+// The writers flush every row, so the files' sizes are what they wrote.
+WrittenSoFar TransitWriters::written() const {
+  WrittenSoFar w;
+  std::size_t k = 0;
+  for (const io::CsvWriter* table : {&series_, &events_, &leaks_})
+    w.table_bytes[k++] = std::filesystem::file_size(table->file());
+  w.snapshots = snapshots_.written();
+  return w;
+}
 
 void TransitWriters::write_sample(const CellSample& s) {
   const double t = system_.time();

@@ -1,6 +1,8 @@
 #include "io/vtk.hpp"
 
 #include <bit>
+#include <cstdlib>
+#include <fstream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -271,6 +273,32 @@ void write_vtp(const std::filesystem::path& file, const PolyData& mesh, const st
 }
 
 PvdCollection::PvdCollection(std::filesystem::path pvd_file) : file_(std::move(pvd_file)) {}
+
+PvdCollection PvdCollection::reopen(std::filesystem::path pvd_file, std::size_t keep) {
+  PvdCollection pvd(std::move(pvd_file));
+  std::ifstream in(pvd.file_);
+  const auto attribute = [](const std::string& line, const std::string& name) {
+    const auto start = line.find(name + "=\"");
+    if (start == std::string::npos) return std::string();
+    const auto begin = start + name.size() + 2;
+    return line.substr(begin, line.find('"', begin) - begin);
+  };
+  for (std::string line; pvd.entries_.size() < keep && std::getline(in, line);) {
+    if (line.find("<DataSet ") == std::string::npos) continue;
+    const std::string file = attribute(line, "file"), time = attribute(line, "timestep");
+    char* end = nullptr;
+    const double t = std::strtod(time.c_str(), &end);
+    // add() writes the names escaped; the names the runs write need no escape, so one that has
+    // one was not written by add().
+    if (file.empty() || file.find('&') != std::string::npos || time.empty() || *end != '\0')
+      throw std::runtime_error("cannot reopen " + pvd.file_.string() + ": a data set line not written by add()");
+    pvd.entries_.emplace_back(t, file);
+  }
+  if (pvd.entries_.size() < keep)
+    throw std::runtime_error("cannot reopen " + pvd.file_.string() + ": it lists " +
+                             std::to_string(pvd.entries_.size()) + " data sets, not " + std::to_string(keep));
+  return pvd;
+}
 
 void PvdCollection::add(double time, const std::filesystem::path& dataset) {
   const auto folder = std::filesystem::absolute(file_).parent_path();

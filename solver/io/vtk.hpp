@@ -83,6 +83,9 @@ void write_vtp(const std::filesystem::path& file, const PolyData& mesh, const st
 class PvdCollection {
 public:
   explicit PvdCollection(std::filesystem::path pvd_file);
+  // The first `keep` entries of an existing .pvd, as written by add() (a resumed run continues
+  // it); writes nothing. Throws std::runtime_error naming the file when it lists fewer.
+  static PvdCollection reopen(std::filesystem::path pvd_file, std::size_t keep);
   // `dataset` is the path the file was written to; the .pvd stores it relative
   // to its own folder so the run directory can be moved.
   void add(double time, const std::filesystem::path& dataset);

@@ -13,6 +13,9 @@
 #             smoke case runs one period and writes its four tables
 #   ctc       `biofsi ctc`: bad chapter-6 scenes exit 2 and leave nothing; a small
 #             straight vessel runs, writes its tables and keeps the fluids apart
+#   ctc_resume  `biofsi ctc --resume`: a run stopped by SIGTERM and one killed (SIGKILL)
+#             after a checkpoint, each resumed, write what the uninterrupted run wrote,
+#             byte for byte; the refusals (no, truncated, damaged checkpoint; a finished run)
 # usage: bad_scenes.sh BIOFSI SCENES_DIR [GROUP ...]   (no group: all)
 set -uo pipefail
 
@@ -22,7 +25,7 @@ shift 2
 biofsi=$(realpath "$biofsi")
 scenes=$(realpath "$scenes")
 groups=("$@")
-[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc)
+[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc ctc_resume)
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -51,6 +54,8 @@ group_ctc() {
   expect_bad ctc_unknown_key "unknown key 'cell.bendng' (did you mean 'cell.bending'?)" ctc "$c/small.ini" --set cell.bendng=1
   expect_bad ctc_not_a_number "key 'fluid.dt' = 'fast' is not a real number: allowed [1e-06, 0.01]" ctc "$c/small.ini" \
     --set fluid.dt=fast
+  expect_bad ctc_checkpoint_every "key 'run.checkpoint_every' = '-1' is out of range: allowed [0, inf)" ctc "$c/small.ini" \
+    --set run.checkpoint_every=-1
   # A vessel wider than its bends names the bend radius and the diameter, not the key 'name'.
   expect_bad ctc_huge_diameter "key 'vessel.outer_bend_radius' = '5' is not above the vessel's radius, vessel.diameter / 2" \
     ctc "$c/small.ini" --set vessel.diameter=1e9
@@ -105,6 +110,90 @@ group_ctc() {
      && grep -q '"status": "interrupted' "$dir/run.json" && grep -q "interrupted by a signal" "$work/err"; then
     pass "ctc interrupted by SIGTERM"
   else fail "ctc interrupted: exit $rc, $(tail -c 300 "$work/err")"; fi
+}
+
+# same_outputs NAME A B: every table, snapshot and the summary of run folder B equal A's, byte
+# for byte; summary.csv without its column 16, `seconds` (the wall time).
+same_outputs() {
+  local name=$1 a=$2 b=$3 f
+  for f in series.csv bond_events.csv leaks.csv bond_histogram.csv membrane.pvd membrane_000{0,1,2,3}.vtp; do
+    cmp -s "$a/$f" "$b/$f" || { fail "$name: $f differs from the uninterrupted run's"; return; }
+  done
+  [[ $(head -1 "$a/summary.csv" | cut -d, -f16) == seconds ]] || { fail "$name: summary column 16 is not seconds"; return; }
+  cmp -s <(cut -d, -f1-15,17- "$a/summary.csv") <(cut -d, -f1-15,17- "$b/summary.csv") \
+    || { fail "$name: summary.csv (but seconds) differs: $(tail -1 "$a/summary.csv") vs $(tail -1 "$b/summary.csv")"; return; }
+  pass "$name: every table, snapshot and the summary bit for bit"
+}
+
+# stop_after_checkpoint SIGNAL RUN_ID LINES ARGS...: starts `biofsi ctc ARGS`, sends SIGNAL once
+# its first checkpoint exists and its series.csv has LINES lines, and returns its exit code.
+stop_after_checkpoint() {
+  local signal=$1 id=$2 lines=$3 i
+  shift 3
+  local dir="$work/resume/small/$id"
+  "$biofsi" ctc "$@" --run-id "$id" >"$work/out" 2>"$work/err" &
+  local pid=$!
+  for ((i = 0; i < 600; ++i)); do
+    [[ -e "$dir/checkpoint/ctc_state.bin" && $(wc -l <"$dir/series.csv") -ge $lines ]] && break
+    sleep 0.05
+  done
+  kill "-$signal" "$pid"
+  { wait "$pid"; } 2>/dev/null  # without the shell's "Killed" line
+}
+
+# flip_byte FILE OFFSET: inverts the lowest bit of one byte in place.
+flip_byte() {
+  local byte
+  byte=$(od -An -tu1 -j "$2" -N1 "$1" | tr -d ' ')
+  printf "\\x$(printf %02x $((byte ^ 1)))" | dd of="$1" bs=1 seek="$2" conv=notrunc status=none
+}
+
+group_ctc_resume() {
+  local c="$scenes/ctc/small.ini" results="$work/resume" rc
+  local quick=(--results "$results" --set run.max_time=0.15)  # 150 steps: 16 samples, 4 snapshots
+  "$biofsi" ctc "$c" "${quick[@]}" --run-id straight >/dev/null 2>"$work/err" \
+    || { fail "ctc resume: the straight run failed ($(tail -c 300 "$work/err"))"; return; }
+  local straight="$results/small/straight" part="$results/small/part" killed="$results/small/killed"
+  # SIGTERM: the run checkpoints the step it stops at (exit 4), the resume runs to the end.
+  stop_after_checkpoint TERM part 0 "$c" "${quick[@]}" --set run.checkpoint_every=20
+  rc=$?
+  [[ $rc -eq 4 ]] || { fail "ctc resume: the stopped run exited $rc, expected 4 ($(tail -c 300 "$work/err"))"; return; }
+  "$biofsi" ctc --resume "$part" >"$work/out" 2>"$work/err" && grep -q "from step [1-9][0-9]* up to 150 steps" "$work/out" \
+    || { fail "ctc resume: exit $? ($(cat "$work/out") $(tail -c 300 "$work/err"))"; return; }
+  grep -q '"status": "finished"' "$part/run.json" && grep -q '"resumed"' "$part/run.json" \
+    || { fail "ctc resume: run.json is not finished and resumed"; return; }
+  same_outputs "ctc resume after SIGTERM" "$straight" "$part"
+  # SIGKILL after the checkpoint of step 25, once series.csv has the row of step 30 (header
+  # and steps 0, 10, 20, 30): the resume cuts the tables back to the checkpoint (that of step
+  # 25, or a later one on a machine slow to send the signal).
+  stop_after_checkpoint KILL killed 5 "$c" "${quick[@]}" --set run.checkpoint_every=25
+  "$biofsi" ctc --resume "$killed" >"$work/out" 2>"$work/err" && grep -qE "from step (25|50|75|100|125) up to" "$work/out" \
+    || { fail "ctc resume after SIGKILL: exit $? ($(cat "$work/out") $(tail -c 300 "$work/err"))"; return; }
+  same_outputs "ctc resume after SIGKILL" "$straight" "$killed"
+  # Nothing left to run: exit 0, run.json as it was.
+  cp "$part/run.json" "$work/run.json"
+  if "$biofsi" ctc --resume "$part" >"$work/out" 2>"$work/err" && grep -q "nothing left to run" "$work/out" \
+     && cmp -s "$part/run.json" "$work/run.json"; then pass "ctc resume of a finished run"
+  else fail "ctc resume of a finished run: $(cat "$work/out" "$work/err")"; fi
+  # The refusals: exit 2, one line, the folder as it was (a stopped run's copy of run.json).
+  stop_after_checkpoint TERM bad 0 "$c" "${quick[@]}" --set run.checkpoint_every=20
+  local bad="$results/small/bad" state="$results/small/bad/checkpoint/ctc_state.bin"
+  cp "$bad/run.json" "$work/run.json"
+  cp "$state" "$work/state.bin"
+  head -c $(($(stat -c %s "$state") / 2)) "$work/state.bin" >"$state"
+  expect_bad ctc_resume_truncated "ctc_state.bin holds" ctc --resume "$bad"
+  cp "$work/state.bin" "$state" && flip_byte "$state" 0
+  expect_bad ctc_resume_flipped_magic "is not a ctc checkpoint" ctc --resume "$bad"
+  cp "$work/state.bin" "$state" && flip_byte "$state" 20  # in the step
+  expect_bad ctc_resume_flipped_header "is damaged (its header checksum differs)" ctc --resume "$bad"
+  rm "$state"
+  expect_bad ctc_resume_no_checkpoint "no checkpoint there (checkpoint/ctc_state.bin)" ctc --resume "$bad"
+  cp "$work/state.bin" "$state"
+  expect_bad ctc_resume_other_key "only run.checkpoint_every may change on a ctc resume" ctc --resume "$bad" \
+    --set flow.force_density=10
+  expect_bad ctc_resume_no_run "no run there (scene.ini missing)" ctc --resume "$work"
+  if cmp -s "$bad/run.json" "$work/run.json"; then pass "ctc resume refusals leave run.json"
+  else fail "ctc resume refusals changed run.json"; fi
 }
 
 group_cilium() {
