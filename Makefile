@@ -54,8 +54,10 @@ stress: build
 	$(BUILD)/validation/stress/biofsi_filament_stress results/stress
 	$(PYTHON) paper-figures/stability_map.py results/stress/stability.csv
 
-# The demo builds only the biofsi program (the tests and validations are make test's).
-demo: deps $(BUILD)/CMakeCache.txt
+# The demo installs and builds only what it needs: the biofsi program, not the tests and validations.
+demo:
+	@bash .ci/deps.sh demo
+	@$(MAKE) --no-print-directory $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS) --target biofsi
 	bash reproductions/demo.sh $(BUILD)
 

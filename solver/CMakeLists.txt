@@ -1,6 +1,15 @@
 # The library: one target per concept folder, so each builds and is tested
 # on its own. A folder with only headers becomes an INTERFACE target. Each DEPENDS list is
 # exactly the folders the area's files include (tests/architecture checks it).
+# One precompiled header for every target: the heavy headers (Eigen with -march=native, fmt,
+# the standard library) are parsed once per build instead of once per file.
+add_library(biofsi_pch OBJECT cmake/precompiled.cpp)
+target_link_libraries(biofsi_pch PRIVATE biofsi_deps)
+target_precompile_headers(biofsi_pch PRIVATE cmake/precompiled.hpp)
+function(biofsi_use_pch target)
+  target_precompile_headers(${target} REUSE_FROM biofsi_pch)
+endfunction()
+
 function(biofsi_area name)
   cmake_parse_arguments(A "" "" "DEPENDS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -8,6 +17,7 @@ function(biofsi_area name)
     add_library(biofsi_${name} STATIC ${sources})
     target_include_directories(biofsi_${name} PUBLIC ${PROJECT_SOURCE_DIR}/solver)
     target_link_libraries(biofsi_${name} PUBLIC biofsi_deps ${A_DEPENDS})
+    biofsi_use_pch(biofsi_${name})
   else()
     add_library(biofsi_${name} INTERFACE)
     target_include_directories(biofsi_${name} INTERFACE ${PROJECT_SOURCE_DIR}/solver)
@@ -45,6 +55,7 @@ if(app_sources)
     BYPRODUCTS ${revision_source} COMMENT "git revision")
   add_executable(biofsi ${app_sources} ${revision_source})
   add_dependencies(biofsi biofsi_git_revision)
+  biofsi_use_pch(biofsi)
   target_link_libraries(biofsi PRIVATE biofsi_analysis biofsi_boundary biofsi_cilium biofsi_core biofsi_ctc biofsi_dpd
                                      biofsi_flow biofsi_io biofsi_lattice biofsi_lbm biofsi_units)
   target_compile_definitions(biofsi PRIVATE BIOFSI_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
