@@ -80,9 +80,18 @@ inline void update_cells(const Streams& s, const Fluid& fluid, std::ptrdiff_t n,
   }
 }
 
-// The stream-collide sweep of one compiled variant over the bulk region,
-// in packs of native_pack_width cells along x (vectorised across cells), then
-// the tail cell by cell.
+// Cells x.. of a row in packs of W, then what is left in packs of W/2, W/4, ..., 1 (at most
+// one of each). A narrow row's tail done cell by cell dominated it: the chapter-4 demo's rows of
+// 20 cells are two packs of 8 and four single cells, and the single cells took 60 % of the sweep.
+template <class Var, int W>
+[[gnu::always_inline]] inline void update_row(const Streams& s, const Fluid& fluid, std::ptrdiff_t start, int x, int nx,
+                                              const lbm::CollisionParams& p, double omega) {
+  for (; x + W <= nx; x += W) update_cells<Var, W>(s, fluid, start + x, p, omega);
+  if constexpr (W > 1) update_row<Var, W / 2>(s, fluid, start, x, nx, p, omega);
+}
+
+// The stream-collide sweep of one compiled variant over the bulk region, row by row along x in
+// packs of native_pack_width cells (vectorised across cells; update_row).
 template <class Var, int parity>
 void bulk_sweep(Fluid& fluid, const Fluid::Region& r) {
   constexpr int W = lbm::native_pack_width;
@@ -91,13 +100,7 @@ void bulk_sweep(Fluid& fluid, const Fluid::Region& r) {
   const double omega = 1.0 / p.tau;  // Newtonian BGK's rate, once per sweep
   const auto& st = fluid.storage();
   const std::ptrdiff_t cells = std::ptrdiff_t(r.z1 - r.z0) * (r.y1 - r.y0) * (r.x1 - r.x0);
-  auto row = [&](int y, int z) {
-    const std::ptrdiff_t start = st.index(r.x0, y, z);
-    const int nx = r.x1 - r.x0;
-    int x = 0;
-    for (; x + W <= nx; x += W) update_cells<Var, W>(s, fluid, start + x, p, omega);
-    for (; x < nx; ++x) update_cells<Var, 1>(s, fluid, start + x, p, omega);
-  };
+  auto row = [&](int y, int z) { update_row<Var, W>(s, fluid, st.index(r.x0, y, z), 0, r.x1 - r.x0, p, omega); };
   // Small domains stay out of OpenMP entirely: even a parallel region with
   // a false if() clause costs a futex call per step (measured by make stress).
   if (cells <= 32768) {

@@ -29,7 +29,7 @@ std::string name(const Case& k) {
 }
 
 double max_difference_after(const Case& k, int steps) {
-  const int nx = 7, ny = 6, nz = 5;
+  const int nx = 15, ny = 6, nz = 5;  // rows of 15 = packs of 8, 4, 2 and 1 (flow/fluid.cpp update_row)
   flow::FluidSetup setup;
   setup.extent = {nx, ny, nz};
   setup.collision = k.collision;
