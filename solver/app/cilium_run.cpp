@@ -1,6 +1,7 @@
 // `biofsi cilium SCENE.ini`: one chapter-4/5 case to its periodic state.
 // Like `biofsi run`: the scene is checked before the run folder exists.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -9,11 +10,14 @@
 #include "app/cilium_checks.hpp"
 #include "app/cilium_scene.hpp"
 #include "app/commands.hpp"
+#include "app/disk_space.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
-#include <filesystem>
-
+#include "cilium/study_checkpoint.hpp"
+#include "cilium/study_loop.hpp"
+#include "core/stop_on_signal.hpp"
 #include "io/run_directory.hpp"
+#include "io/run_lock.hpp"
 
 namespace biofsi::app {
 
@@ -24,8 +28,8 @@ namespace {
 void check_resume_overrides(const CommandLine& cl) {
   for (const auto& o : cl.overrides)
     if (o.rfind("run.", 0) != 0) throw UsageError("--resume: --set " + o + ": only run.* keys may change on a resume");
-  if (!std::filesystem::exists(*cl.resume / "checkpoint" / "study.txt"))
-    throw UsageError("--resume " + cl.resume->string() + ": no checkpoint there (checkpoint/study.txt)");
+  if (!std::filesystem::exists(cilium::checkpoint_file(*cl.resume / "checkpoint")))
+    throw UsageError("--resume " + cl.resume->string() + ": no checkpoint there (checkpoint/study.ckpt)");
 }
 
 // A warm start may change what only sets the discretisation (resolution, tau, collision
@@ -38,8 +42,8 @@ bool may_differ_on_warm_start(const std::string& key) {
 cilium::StudyControl::WarmStart warm_start_source(const std::filesystem::path& dir, const io::Scene& scene) {
   const std::string where = "--from " + dir.string() + ": ";
   if (!std::filesystem::exists(dir / "scene.ini")) throw UsageError(where + "no run there (scene.ini missing)");
-  if (!std::filesystem::exists(dir / "checkpoint" / "study.txt"))
-    throw UsageError(where + "no checkpoint there (checkpoint/study.txt): the run has not finished a cycle");
+  if (!std::filesystem::exists(cilium::checkpoint_file(dir / "checkpoint")))
+    throw UsageError(where + "no checkpoint there (checkpoint/study.ckpt): the run has not finished a cycle");
   const io::Scene source = io::Scene::load(cilium_scene_schema(), dir / "scene.ini", {});
   for (const auto& spec : cilium_scene_schema().keys())
     if (!may_differ_on_warm_start(spec.key) && source.value_text(spec.key) != scene.value_text(spec.key))
@@ -47,7 +51,40 @@ cilium::StudyControl::WarmStart warm_start_source(const std::filesystem::path& d
                        scene.value_text(spec.key) +
                        " here: a warm start continues the same case (only resolution.*, fluid.tau, "
                        "fluid.collision, fluid.mrt_magic and run.* may differ)");
-  return {build_cilium_case(source).resolution, dir / "checkpoint"};
+  const CiliumCase from = build_cilium_case(source);
+  // Verified whole before this run's folder exists (a corrupt source is io::CheckpointError, exit 2).
+  cilium::read_progress(
+      dir / "checkpoint",
+      cilium::checkpoint_kind(cilium::lattice_setup(from.physical, from.resolution), from.control.reference));
+  return {from.resolution, dir / "checkpoint"};
+}
+
+int run_case(io::RunDirectory& run, const io::Scene& scene, const CiliumCase& c) {
+  return run_study_and_close(run, scene, [&] {
+    const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());
+    fmt::print("biofsi cilium: {}: {} periods ({}) in {:.3g} s\n", run.root().string(), r.periods,
+               r.periodic ? "periodic" : "NOT periodic within run.max_periods", r.seconds);
+  });
+}
+
+// A resume owns the folder first, then verifies the checkpoint (a refusal, exit 2, leaves
+// run.json as it was), then asks whether anything is left to run (if not: exit 0, nothing
+// changed), and only then reopens run.json.
+int resume_case(const std::filesystem::path& dir, const io::Scene& scene, const CiliumCase& c,
+                const cilium::LatticeSetup& s) {
+  io::RunLock lock(dir);
+  const auto done = cilium::read_progress(dir / "checkpoint", cilium::checkpoint_kind(s, c.control.reference));
+  const auto& k = c.control;
+  if (const auto end =
+          cilium::study_end(done.periods, done.change, k.min_periods, k.max_periods, k.periodic_tolerance)) {
+    fmt::print("biofsi cilium: nothing left to run: {} holds {} whole cycles, {} (--set run.max_periods=N extends "
+               "a run that is not periodic)\n",
+               dir.string(), done.periods,
+               *end == cilium::StudyEnd::periodic ? "periodic" : "run.max_periods = " + std::to_string(k.max_periods));
+    return exit_code::done;
+  }
+  io::RunDirectory run = io::RunDirectory::reopen(dir, std::move(lock));
+  return run_case(run, scene, c);
 }
 }  // namespace
 
@@ -72,13 +109,12 @@ int cilium_command(const CommandLine& cl) {
         c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
     return exit_code::done;
   }
-  io::RunDirectory run = cl.resume ? io::RunDirectory::reopen(*cl.resume) : create_run_directory(cl, scene);
+  check_disk_space(scene, "run.max_periods", cl.resume ? *cl.resume : cl.results, cilium_output_bytes(c, s));
+  core::stop_point("setup, before the run folder was touched");
+  if (cl.resume) return resume_case(*cl.resume, scene, c, s);
+  io::RunDirectory run = create_run_directory(cl, scene);
   run.commit();
-  return run_study_and_close(run, scene, [&] {
-    const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());
-    fmt::print("biofsi cilium: {}: {} periods ({}) in {:.3g} s\n", run.root().string(), r.periods,
-               r.periodic ? "periodic" : "NOT periodic within run.max_periods", r.seconds);
-  });
+  return run_case(run, scene, c);
 }
 
 }  // namespace biofsi::app

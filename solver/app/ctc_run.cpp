@@ -10,6 +10,7 @@
 #include "app/ctc_scene.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
+#include "core/stop_on_signal.hpp"
 #include "ctc/transit.hpp"
 #include "io/run_directory.hpp"
 
@@ -22,6 +23,7 @@ int ctc_command(const CommandLine& cl) {
              ctc::to_string(p.vessel), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt, p.run.seed,
              p.run.max_time / p.fluid.dt);
   std::fflush(stdout);
+  core::stop_point("setup, before the run folder was made");
   io::RunDirectory run = create_run_directory(cl, scene);
   run.commit();
   return run_study_and_close(run, scene, [&] {

@@ -9,11 +9,13 @@
 
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
+#include "app/disk_space.hpp"
 #include "app/fluid_case.hpp"
 #include "app/fluid_scene.hpp"
 #include "app/run_folder.hpp"
 #include "app/run_outputs.hpp"
 #include "app/time_loop.hpp"
+#include "core/stop_on_signal.hpp"
 #include "io/run_directory.hpp"
 
 namespace biofsi::app {
@@ -45,11 +47,20 @@ int report_unstable(io::RunDirectory& run, const io::Scene& scene, const RunOutp
   return exit_code::unstable;
 }
 
+int report_interrupted(io::RunDirectory& run, const flow::Fluid& fluid) {
+  const std::string what = "interrupted by " + core::stop_signal_name() + " at step " + std::to_string(fluid.time()) +
+                           ": the CSV rows and fields written so far are kept";
+  std::cerr << "biofsi: " << what << "\n";
+  run.close(io::RunOutcome::interrupted, what);
+  return exit_code::interrupted;
+}
+
 int run_in(io::RunDirectory& run, const io::Scene& scene, const FluidCase& c, flow::Fluid& fluid) {
   RunOutputs outputs(run, c);
   run.commit();
   const LoopResult r = run_time_loop(fluid, c, outputs, scene.name());
   if (r.instability) return report_unstable(run, scene, outputs, r);
+  if (r.interrupted) return report_interrupted(run, fluid);
   outputs.write_profile(fluid);
   run.close(io::RunOutcome::finished);
   report_finished(run, c, r);
@@ -61,7 +72,9 @@ int run_in(io::RunDirectory& run, const io::Scene& scene, const FluidCase& c, fl
 int run_command(const CommandLine& cl) {
   const io::Scene scene = io::Scene::load(fluid_scene_schema(), cl.scene, cl.overrides);
   const FluidCase c = build_fluid_case(scene);
+  check_disk_space(scene, "run.steps", cl.results, fluid_output_bytes(c));
   flow::Fluid fluid = make_fluid(c);
+  core::stop_point("setup, before the run folder was made");
   io::RunDirectory run = create_run_directory(cl, scene);
   try {
     return run_in(run, scene, c, fluid);

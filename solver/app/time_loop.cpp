@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/stop_on_signal.hpp"
 #include "io/progress.hpp"
 
 namespace biofsi::app {
@@ -47,6 +48,10 @@ LoopResult run_time_loop(flow::Fluid& fluid, const FluidCase& c, RunOutputs& out
     }
     if (last || every(t, c.output.every)) outputs.sample(fluid);
     if (field_due) outputs.write_field(fluid);
+    if (core::stop_requested()) {
+      result.interrupted = !last;
+      break;
+    }
   }
   progress.finish();
   result.steps_done = fluid.time() - start;

@@ -1,12 +1,10 @@
 #include "cilium/channel.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
 
 #include "flow/checkpoint.hpp"
-#include "io/atomic_file.hpp"
 
 namespace biofsi::cilium {
 
@@ -25,15 +23,11 @@ flow::FluidSetup fluid_setup(const LatticeSetup& s, const Resolution& r, bool wi
   return f;
 }
 
-std::filesystem::path with_suffix(const std::filesystem::path& stem, const char* suffix) {
-  return stem.string() + suffix;
-}
 void write_matrix(std::ostream& out, const Eigen::Matrix3Xd& m) {
   out.write(reinterpret_cast<const char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
 }
-void read_matrix(std::ifstream& in, Eigen::Matrix3Xd& m, const std::filesystem::path& file) {
+void read_matrix(std::istream& in, Eigen::Matrix3Xd& m) {
   in.read(reinterpret_cast<char*>(m.data()), std::streamsize(sizeof(double) * m.size()));
-  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
 }
 }  // namespace
 
@@ -89,43 +83,45 @@ void CiliumChannel::steps(long n) {
   for (long k = 0; k < n; ++k) step();
 }
 
-void CiliumChannel::save(const std::filesystem::path& stem) const {
-  flow::save_checkpoint(*fluid_, with_suffix(stem, ".fluid"));
-  io::write_file_atomically(with_suffix(stem, ".cilium"), [&](std::ostream& out) {
-    const long points = body_ ? long(body_->filament().points()) : 0;
-    out.write(reinterpret_cast<const char*>(&step_), sizeof step_);
-    out.write(reinterpret_cast<const char*>(&points), sizeof points);
-    if (!body_) return;
-    const auto& f = body_->filament();
-    write_matrix(out, f.positions());
-    write_matrix(out, f.velocities());
-    write_matrix(out, f.reference_positions());
-    const double t = f.time();
-    out.write(reinterpret_cast<const char*>(&t), sizeof t);
-  });
+void CiliumChannel::save(std::vector<io::CheckpointSection>& sections, const std::string& prefix) const {
+  sections.push_back({prefix + ".fluid", [this](std::ostream& out) { flow::save_checkpoint(*fluid_, out); }});
+  sections.push_back({prefix + ".cilium", [this](std::ostream& out) {
+                        const long points = body_ ? long(body_->filament().points()) : 0;
+                        out.write(reinterpret_cast<const char*>(&step_), sizeof step_);
+                        out.write(reinterpret_cast<const char*>(&points), sizeof points);
+                        if (!body_) return;
+                        const auto& f = body_->filament();
+                        write_matrix(out, f.positions());
+                        write_matrix(out, f.velocities());
+                        write_matrix(out, f.reference_positions());
+                        const double t = f.time();
+                        out.write(reinterpret_cast<const char*>(&t), sizeof t);
+                      }});
 }
 
-void CiliumChannel::load(const std::filesystem::path& stem) {
-  flow::load_checkpoint(*fluid_, with_suffix(stem, ".fluid"));
-  const auto file = with_suffix(stem, ".cilium");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": cannot open the file");
+void CiliumChannel::load(const io::CheckpointReader& reader, const std::string& prefix) {
+  const std::string where = reader.file().string() + " (" + prefix + ")";
+  reader.read(prefix + ".fluid", [&](std::istream& in) { flow::load_checkpoint(*fluid_, in, where); });
+  reader.read(prefix + ".cilium", [&](std::istream& in) { load_cilium(in, where); });
+}
+
+void CiliumChannel::load_cilium(std::istream& in, const std::string& where) {
   long points = 0;
   in.read(reinterpret_cast<char*>(&step_), sizeof step_);
   in.read(reinterpret_cast<char*>(&points), sizeof points);
   const long expected = body_ ? long(body_->filament().points()) : 0;
   if (!in || points != expected)
-    throw std::runtime_error("cilium checkpoint " + file.string() + ": holds " + std::to_string(points) +
-                             " cilium points, this channel has " + std::to_string(expected));
+    throw io::CheckpointError("checkpoint " + where + ": holds " + std::to_string(points) +
+                              " cilium points, this channel has " + std::to_string(expected));
   if (!body_) return;
   auto& f = body_->filament();
   Eigen::Matrix3Xd x(3, points), u(3, points), ref(3, points);
-  read_matrix(in, x, file);
-  read_matrix(in, u, file);
-  read_matrix(in, ref, file);
+  read_matrix(in, x);
+  read_matrix(in, u);
+  read_matrix(in, ref);
   double t = 0;
   in.read(reinterpret_cast<char*>(&t), sizeof t);
-  if (!in) throw std::runtime_error("cilium checkpoint " + file.string() + ": truncated");
+  if (!in) throw io::CheckpointError("checkpoint " + where + ": truncated cilium state");
   set_cilium(x, u);
   f.set_reference_positions(ref);
   f.set_time(t);

@@ -11,11 +11,14 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "cilium/parameters.hpp"
 #include "flow/fluid.hpp"
 #include "ibm/coupling.hpp"
 #include "ibm/immersed_filament.hpp"
+#include "io/checkpoint_file.hpp"
 
 namespace biofsi::cilium {
 
@@ -52,12 +55,14 @@ public:
   void step_held();
   Eigen::Matrix3Xd cilium_load() const;
 
-  // Checkpoints: `stem`.fluid (flow/checkpoint.hpp) and `stem`.cilium (the
-  // filament's positions, velocities, reference and time, and the step
-  // count), so a loaded channel continues bit for bit. load() needs a channel
-  // built from the same parameters; it throws naming the file otherwise.
-  void save(const std::filesystem::path& stem) const;
-  void load(const std::filesystem::path& stem);
+  // Checkpoints: the sections `prefix`.fluid (flow/checkpoint.hpp) and `prefix`.cilium (the
+  // filament's positions, velocities, reference and time, and the step count) of a
+  // checkpoint file (io/checkpoint_file.hpp), so a loaded channel continues bit for bit.
+  // save() adds the sections (they write when the file is written, from this channel as it
+  // is then). load() needs a channel built from the same parameters; it throws
+  // io::CheckpointError naming the file otherwise.
+  void save(std::vector<io::CheckpointSection>& sections, const std::string& prefix) const;
+  void load(const io::CheckpointReader& reader, const std::string& prefix);
 
   flow::Fluid& fluid() { return *fluid_; }
   const flow::Fluid& fluid() const { return *fluid_; }
@@ -67,6 +72,8 @@ public:
   std::int64_t last_substeps() const { return body_ ? body_->last_substeps() : 0; }
 
 private:
+  void load_cilium(std::istream& in, const std::string& where);
+
   PhysicalParameters physical_;
   LatticeSetup setup_;
   std::unique_ptr<flow::Fluid> fluid_;

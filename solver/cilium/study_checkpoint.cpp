@@ -1,46 +1,104 @@
 #include "cilium/study_checkpoint.hpp"
 
+#include <cstdlib>
 #include <fstream>
-#include <stdexcept>
+#include <iterator>
 #include <string>
 
-#include "core/format.hpp"
+#include <fmt/format.h>
+
 #include "io/atomic_file.hpp"
+#include "io/checkpoint_file.hpp"
 
 namespace biofsi::cilium {
+namespace {
+
+template <class T>
+void put(std::ostream& out, const T& value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T>
+void get(std::istream& in, T& value) {
+  in.read(reinterpret_cast<char*>(&value), sizeof value);
+}
+
+void write_progress(std::ostream& out, const StudyProgress& now) {
+  put(out, now.periods);
+  put(out, now.sample);
+  put(out, now.change);
+  put(out, std::uint64_t(now.deflection.size()));
+  out.write(reinterpret_cast<const char*>(now.deflection.data()),
+            std::streamsize(sizeof(double) * now.deflection.size()));
+}
+
+StudyProgress read_progress(const io::CheckpointReader& reader) {
+  StudyProgress p;
+  reader.read("progress", [&](std::istream& in) {
+    std::uint64_t n = 0;
+    get(in, p.periods);
+    get(in, p.sample);
+    get(in, p.change);
+    get(in, n);
+    if (!in || n > (1u << 24)) return;  // the reader reports the section as not fitting
+    p.deflection.resize(n);
+    in.read(reinterpret_cast<char*>(p.deflection.data()), std::streamsize(sizeof(double) * n));
+  });
+  return p;
+}
+
+// The first field of a CSV row as the cycle number; false for a row that is not one.
+bool cycle_of(const std::string& row, double& cycle) {
+  char* end = nullptr;
+  cycle = std::strtod(row.c_str(), &end);
+  return end != row.c_str() && *end == ',';
+}
+
+}  // namespace
+
+std::filesystem::path checkpoint_file(const std::filesystem::path& dir) { return dir / "study.ckpt"; }
+
+std::string checkpoint_kind(const LatticeSetup& setup, bool reference) {
+  return fmt::format("cilium study {}x{}x{} cells{}", setup.extent.nx, setup.extent.ny, setup.extent.nz,
+                     reference ? " with reference" : "");
+}
 
 void save_checkpoint(const std::filesystem::path& dir, const StudyChannels& channels, const StudyProgress& now) {
-  channels.channel.save(dir / "cilium");
-  if (channels.reference) channels.reference->save(dir / "reference");
-  io::write_file_atomically(dir / "study.txt", [&](std::ostream& out) {
-    out << now.periods << ' ' << now.sample << ' ' << now.deflection.size() << '\n';
-    for (double d : now.deflection) out << core::exact_number(d) << '\n';
-  });
+  std::vector<io::CheckpointSection> sections{{"progress", [&](std::ostream& out) { write_progress(out, now); }}};
+  channels.channel.save(sections, "cilium");
+  if (channels.reference) channels.reference->save(sections, "reference");
+  std::filesystem::create_directories(dir);
+  io::write_checkpoint(checkpoint_file(dir), checkpoint_kind(channels.channel.setup(), channels.reference != nullptr),
+                       sections);
+}
+
+StudyProgress read_progress(const std::filesystem::path& dir, const std::string& kind) {
+  const io::CheckpointReader reader(checkpoint_file(dir));
+  reader.require_kind(kind);
+  return read_progress(reader);
 }
 
 StudyProgress load_checkpoint(const std::filesystem::path& dir, StudyChannels& channels) {
-  const auto file = dir / "study.txt";
-  std::ifstream in(file);
-  StudyProgress c;
-  std::size_t n = 0;
-  if (!(in >> c.periods >> c.sample >> n)) throw std::runtime_error("resume: no readable checkpoint " + file.string());
-  c.deflection.resize(n);
-  for (double& d : c.deflection)
-    if (!(in >> d)) throw std::runtime_error("resume: truncated " + file.string());
-  channels.channel.load(dir / "cilium");
-  if (channels.reference) channels.reference->load(dir / "reference");
-  return c;
+  const io::CheckpointReader reader(checkpoint_file(dir));
+  reader.require_kind(checkpoint_kind(channels.channel.setup(), channels.reference != nullptr));
+  channels.channel.load(reader, "cilium");
+  if (channels.reference) channels.reference->load(reader, "reference");
+  return read_progress(reader);
 }
 
 void truncate_series(const std::filesystem::path& file, int cycles) {
-  std::ifstream in(file);
-  std::string line, kept;
-  std::getline(in, line);
-  kept = line + '\n';
-  while (std::getline(in, line))
-    if (std::stod(line.substr(0, line.find(','))) < cycles) kept += line + '\n';
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return;  // no row written yet
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
   in.close();
-  std::ofstream(file, std::ios::trunc) << kept;
+  std::size_t kept = text.find('\n');
+  if (kept == std::string::npos) return;  // not even a whole header: the writer starts anew
+  ++kept;
+  for (std::size_t end; (end = text.find('\n', kept)) != std::string::npos; kept = end + 1) {
+    double cycle = 0;
+    if (!cycle_of(text.substr(kept, end - kept), cycle) || cycle >= cycles) break;
+  }
+  if (kept == text.size()) return;
+  io::write_file_atomically(file, [&](std::ostream& out) { out.write(text.data(), std::streamsize(kept)); });
 }
 
 }  // namespace biofsi::cilium

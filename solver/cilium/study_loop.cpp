@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "cilium/study_summary.hpp"
+#include "core/stop_on_signal.hpp"
 
 namespace biofsi::cilium {
 
@@ -16,12 +17,17 @@ void check_stable(const flow::Fluid& fluid, long step, const char* which) {
   if (inst.found) throw std::runtime_error(std::string(which) + ": " + inst.describe(step));
 }
 
-// Steps both channels up to step `target`.
-void step_to(StudyChannels& channels, long target, io::ProgressLine& progress) {
+// Steps both channels up to step `target`; a stop request ends the run after a whole step
+// (a resume continues from the last whole cycle's checkpoint).
+void step_to(StudyChannels& channels, long target, io::ProgressLine& progress, int checkpointed) {
   while (channels.channel.step_count() < target) {
     channels.channel.step();
     if (channels.reference) channels.reference->step();
     progress.update(std::uint64_t(channels.channel.step_count()));
+    if (core::stop_requested())
+      throw core::Interrupted("cilium: interrupted by " + core::stop_signal_name() + " at step " +
+                              std::to_string(channels.channel.step_count()) + "; the checkpoint holds " +
+                              std::to_string(checkpointed) + " whole cycles (biofsi cilium --resume continues)");
   }
 }
 
@@ -32,11 +38,15 @@ PeriodicStop::PeriodicStop(int min_periods, int max_periods, double periodic_tol
     : min_periods_(min_periods), max_periods_(max_periods), tolerance_(periodic_tolerance),
       checkpoint_(std::move(checkpoint)) {}
 
+std::optional<StudyEnd> study_end(int periods, double change, int min_periods, int max_periods, double tolerance) {
+  if (periods >= min_periods && change < tolerance) return StudyEnd::periodic;
+  if (periods >= max_periods) return StudyEnd::max_periods;
+  return std::nullopt;
+}
+
 std::optional<StudyEnd> PeriodicStop::end_of_cycle(const StudyProgress& now, double change) {
   checkpoint_(now);  // the state a resume continues from (also to extend a finished run)
-  if (now.periods >= min_periods_ && change < tolerance_) return StudyEnd::periodic;
-  if (now.periods >= max_periods_) return StudyEnd::max_periods;
-  return std::nullopt;
+  return study_end(now.periods, change, min_periods_, max_periods_, tolerance_);
 }
 
 LoopOutcome run_cycles(StudyChannels& channels, CycleSampler& sampler, SampleWriters& writers, CyclePolicy& policy,
@@ -48,7 +58,7 @@ LoopOutcome run_cycles(StudyChannels& channels, CycleSampler& sampler, SampleWri
   for (int cycle = o.last.periods;; ++cycle) {
     writers.start_cycle();
     for (int k = 0; k < S; ++k) {
-      step_to(channels, std::lround(double(++o.last.sample) * T / S), progress);
+      step_to(channels, std::lround(double(++o.last.sample) * T / S), progress, cycle);
       writers.write(cycle, k, sampler.sample(k));
     }
     check_stable(channels.channel.fluid(), channels.channel.step_count(), "cilium channel");
@@ -56,6 +66,7 @@ LoopOutcome run_cycles(StudyChannels& channels, CycleSampler& sampler, SampleWri
     auto deflection = o.recorded.column(&CiliumSample::tip_deflection);
     o.change = o.last.deflection.empty() ? INFINITY : cycle_change(o.last.deflection, deflection);
     o.last.periods = cycle + 1;
+    o.last.change = o.change;
     o.last.deflection = std::move(deflection);
     if (const auto end = policy.end_of_cycle(o.last, o.change)) {
       o.end = *end;

@@ -28,6 +28,11 @@ public:
   virtual std::optional<StudyEnd> end_of_cycle(const StudyProgress& now, double change) = 0;
 };
 
+// The study's rule (StudyControl): periodic once change < tolerance after min_periods cycles,
+// else done at max_periods cycles; nothing while neither holds. The policy below ends a run
+// by it, and a resume asks it first whether the checkpoint has anything left to run.
+std::optional<StudyEnd> study_end(int periods, double change, int min_periods, int max_periods, double tolerance);
+
 // The study's own policy (StudyControl): a checkpoint after every cycle; periodic once
 // change < periodic_tolerance after min_periods cycles, else at most max_periods cycles.
 class PeriodicStop final : public CyclePolicy {
@@ -52,7 +57,8 @@ struct LoopOutcome {
 };
 
 // Runs cycles from `start` on (start.periods < the policy's last cycle) until the policy ends
-// the run; the writers get every sample.
+// the run; the writers get every sample. A stop request (core/stop_on_signal.hpp) ends it
+// after the current step with core::Interrupted, naming the step and the checkpointed cycles.
 LoopOutcome run_cycles(StudyChannels& channels, CycleSampler& sampler, SampleWriters& writers, CyclePolicy& policy,
                        io::ProgressLine& progress, StudyProgress start);
 

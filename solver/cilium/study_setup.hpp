@@ -10,8 +10,8 @@
 namespace biofsi::cilium {
 
 // Brings the channels to where the run begins and returns that point (zero from rest or a
-// warm start). A resume loads out/checkpoint/ and cuts series.csv to its cycles; it throws
-// std::runtime_error when the checkpoint is already at max_periods.
+// warm start). A resume loads out/checkpoint/ and cuts series.csv to its cycles' whole rows
+// (the command has refused a checkpoint with nothing left to run: study_end).
 StudyProgress begin_study(const PhysicalParameters& physical, const StudyControl& control, StudyChannels& channels,
                           const std::filesystem::path& out);
 

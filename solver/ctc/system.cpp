@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "adhesion/sites.hpp"
+#include "core/stop_on_signal.hpp"
 #include "ctc/dpd_coupling.hpp"
 #include "dpd/initial_state.hpp"
 #include "membrane/geometry.hpp"
@@ -80,7 +81,9 @@ CtcSystem::CtcSystem(const CtcParameters& parameters)
   const Vec3 tile(8.0, tile_y, 8.0);
   const dpd::Particles snapshot =
       dpd::equilibrated_fluid(tile, p_.fluid.number_density, snapshot_fluid, p_.run.equilibration_steps);
+  core::stop_point("the ctc setup (after the fluid equilibration)");  // the longest parts of setup
   dpd::Particles particles = dpd::fill_with_walls(snapshot, tile, box, *wall_, wall_layer, plasma, wall);
+  core::stop_point("the ctc setup (after filling the vessel)");
   // At rest = no mean flow: the snapshot's thermal velocities (zero total momentum) stay.
 
   // The cell: a sphere of the membrane's reference shape; fluid inside becomes cytoplasm.

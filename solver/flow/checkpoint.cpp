@@ -2,14 +2,16 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <stdexcept>
+#include <string>
+
+#include "io/checkpoint_file.hpp"
 
 namespace biofsi::flow {
 
 namespace {
 
 constexpr char magic[8] = {'B', 'I', 'O', 'F', 'S', 'I', 'C', '1'};
+constexpr const char* file_kind = "fluid";
 
 struct Header {
   char magic[8];
@@ -39,39 +41,30 @@ void read(std::istream& in, T* data, std::size_t n) {
 
 }  // namespace
 
-void save_checkpoint(const Fluid& fluid, const std::filesystem::path& file) {
-  const auto tmp = file.string() + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("checkpoint " + file.string() + ": cannot write");
-    const Header h = header_of(fluid);
-    write(out, &h, 1);
-    write(out, fluid.storage().data(), std::size_t(lbm::Q * h.padded_cells));
-    if (fluid.setup().forcing == lbm::Forcing::field)
-      for (int a = 0; a < 3; ++a) write(out, fluid.force_field(a).data(), fluid.force_field(a).size());
-    for (const auto& s : fluid.on_node_sites()) {
-      write(out, s.previous.data(), s.previous.size());
-      const char has = s.has_previous;
-      write(out, &has, 1);
-    }
-    if (!out) throw std::runtime_error("checkpoint " + file.string() + ": write failed");
+void save_checkpoint(const Fluid& fluid, std::ostream& out) {
+  const Header h = header_of(fluid);
+  write(out, &h, 1);
+  write(out, fluid.storage().data(), std::size_t(lbm::Q * h.padded_cells));
+  if (fluid.setup().forcing == lbm::Forcing::field)
+    for (int a = 0; a < 3; ++a) write(out, fluid.force_field(a).data(), fluid.force_field(a).size());
+  for (const auto& s : fluid.on_node_sites()) {
+    write(out, s.previous.data(), s.previous.size());
+    const char has = s.has_previous;
+    write(out, &has, 1);
   }
-  std::filesystem::rename(tmp, file);
 }
 
-void load_checkpoint(Fluid& fluid, const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("checkpoint " + file.string() + ": cannot open");
+void load_checkpoint(Fluid& fluid, std::istream& in, const std::string& where) {
   Header h{};
   read(in, &h, 1);
   const Header expected = header_of(fluid);
   if (!in || std::memcmp(h.magic, magic, sizeof magic) != 0)
-    throw std::runtime_error("checkpoint " + file.string() + ": not a biofsi checkpoint");
+    throw io::CheckpointError("checkpoint " + where + ": not a biofsi fluid state");
   if (h.nx != expected.nx || h.ny != expected.ny || h.nz != expected.nz || h.collision != expected.collision ||
       h.forcing != expected.forcing || h.viscosity != expected.viscosity || h.sites != expected.sites)
-    throw std::runtime_error("checkpoint " + file.string() + ": written for a " + std::to_string(h.nx) + "x" +
-                             std::to_string(h.ny) + "x" + std::to_string(h.nz) +
-                             " fluid of another setup than this one");
+    throw io::CheckpointError("checkpoint " + where + ": written for a " + std::to_string(h.nx) + "x" +
+                              std::to_string(h.ny) + "x" + std::to_string(h.nz) +
+                              " fluid of another setup than this one");
   read(in, fluid.storage().data(), std::size_t(lbm::Q * h.padded_cells));
   if (fluid.setup().forcing == lbm::Forcing::field)
     for (int a = 0; a < 3; ++a) read(in, fluid.force_field(a).data(), fluid.force_field(a).size());
@@ -81,8 +74,18 @@ void load_checkpoint(Fluid& fluid, const std::filesystem::path& file) {
     read(in, &has, 1);
     s.has_previous = has != 0;
   }
-  if (!in) throw std::runtime_error("checkpoint " + file.string() + ": truncated");
+  if (!in) throw io::CheckpointError("checkpoint " + where + ": truncated fluid state");
   fluid.restore_time(h.time);
+}
+
+void save_checkpoint(const Fluid& fluid, const std::filesystem::path& file) {
+  io::write_checkpoint(file, file_kind, {{"fluid", [&](std::ostream& out) { save_checkpoint(fluid, out); }}});
+}
+
+void load_checkpoint(Fluid& fluid, const std::filesystem::path& file) {
+  const io::CheckpointReader reader(file);
+  reader.require_kind(file_kind);
+  reader.read("fluid", [&](std::istream& in) { load_checkpoint(fluid, in, file.string()); });
 }
 
 }  // namespace biofsi::flow

@@ -1,8 +1,10 @@
 #include "io/atomic_file.hpp"
 
-#include <fstream>
-#include <stdexcept>
 #include <unistd.h>
+
+#include <fstream>
+
+#include "io/write_error.hpp"
 
 namespace biofsi::io {
 
@@ -11,11 +13,12 @@ void write_file_atomically(const std::filesystem::path& file, const std::functio
   temporary += ".tmp-" + std::to_string(::getpid());
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + temporary.string());
+    if (!out) throw_write_error(temporary);  // a full disk may refuse even the new file
     write(out);
     out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    if (!out) throw_write_error(file);
     out.close();
+    if (!out) throw_write_error(file);
     std::filesystem::rename(temporary, file);
   } catch (...) {
     std::error_code ignored;

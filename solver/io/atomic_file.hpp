@@ -10,8 +10,8 @@ namespace biofsi::io {
 
 // Calls write(stream) on a binary stream for "<file>.tmp-<pid>", then renames
 // it to `file`. If write throws or the stream fails, the temporary is removed,
-// `file` is left as it was, and the error propagates (std::runtime_error
-// naming the file for a stream failure).
+// `file` is left as it was, and the error propagates (io::WriteError
+// naming the file for a stream failure: write_error.hpp).
 void write_file_atomically(const std::filesystem::path& file, const std::function<void(std::ostream&)>& write);
 
 }  // namespace biofsi::io

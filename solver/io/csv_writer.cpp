@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/format.hpp"
+#include "io/write_error.hpp"
 
 namespace biofsi::io {
 namespace {
@@ -55,6 +56,8 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string>
   out_.open(file, old.empty() ? std::ios::trunc : std::ios::app);
   if (!out_) throw std::runtime_error("cannot open " + file.string() + " for writing");
   if (old.empty()) out_ << header << '\n' << std::flush;
+  if (!out_) throw_write_error(file);
+  whole_rows_bytes_ = std::filesystem::file_size(file);  // the header, or the rows kept on an append
 }
 
 void CsvWriter::row(std::span<const double> values, std::span<const std::string> texts) {
@@ -73,8 +76,19 @@ void CsvWriter::row(std::span<const double> values, std::span<const std::string>
     line.append(fields[k]);
   }
   out_ << line << '\n' << std::flush;
-  if (!out_) throw std::runtime_error("cannot write to " + file_.string());
+  if (!out_) drop_partial_row();
+  whole_rows_bytes_ += line.size() + 1;
   ++rows_;
+}
+
+// A row the disk took only in part (full, or past the size limit) is cut off again, so the
+// file ends at its last whole row, and the failure is reported naming the file.
+void CsvWriter::drop_partial_row() {
+  const int error = errno;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::resize_file(file_, whole_rows_bytes_, ignored);
+  throw_write_error(file_, error);
 }
 
 }  // namespace biofsi::io

@@ -7,6 +7,7 @@
 // ::io::CSVReader<N, ::io::trim_chars<' '>, ::io::double_quote_escape<',', '"'>>.
 // (Write ::io:: with the leading colons: inside biofsi, io:: means biofsi::io.)
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -37,7 +38,8 @@ public:
 
   // One row; the counts must match the columns (std::invalid_argument).
   // Non-finite numbers are written as nan / inf / -inf. Texts are quoted when
-  // they hold ',' or '"'; a line break in a text is std::invalid_argument.
+  // they hold ',' or '"'; a line break in a text is std::invalid_argument. A failed write
+  // (a full disk) is an io::WriteError, and the file keeps only its whole rows.
   void row(std::span<const double> values, std::span<const std::string> texts = {});
   void row(std::initializer_list<double> values) { row(std::span<const double>(values.begin(), values.size())); }
 
@@ -50,6 +52,8 @@ private:
   CsvOrder order_;
   std::ofstream out_;
   std::size_t rows_ = 0;
+  std::uint64_t whole_rows_bytes_ = 0;  // the file's size at its last whole row
+  [[noreturn]] void drop_partial_row();
 };
 
 }  // namespace biofsi::io

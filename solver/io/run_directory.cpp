@@ -12,6 +12,7 @@
 #include "core/format.hpp"
 #include "io/atomic_file.hpp"
 #include "io/scene_values.hpp"
+#include "io/write_error.hpp"
 
 namespace biofsi::io {
 namespace fs = std::filesystem;
@@ -80,9 +81,9 @@ std::vector<std::pair<std::string, std::string>> read_run_json(const fs::path& f
 RunDirectory::RunDirectory(fs::path root) : root_(std::move(root)), started_(steady_seconds()) {}
 
 RunDirectory::RunDirectory(RunDirectory&& other) noexcept
-    : root_(std::move(other.root_)), committed_(other.committed_), closed_(other.closed_), active_(other.active_),
-      created_parent_(std::move(other.created_parent_)), fields_(std::move(other.fields_)), started_(other.started_),
-      earlier_wall_seconds_(other.earlier_wall_seconds_) {
+    : root_(std::move(other.root_)), lock_(std::move(other.lock_)), committed_(other.committed_),
+      closed_(other.closed_), active_(other.active_), created_parent_(std::move(other.created_parent_)),
+      fields_(std::move(other.fields_)), started_(other.started_), earlier_wall_seconds_(other.earlier_wall_seconds_) {
   other.active_ = false;
 }
 
@@ -120,6 +121,7 @@ RunDirectory RunDirectory::create(const fs::path& results_root, const Scene& sce
     for (int suffix = 2; !fs::create_directory(root); ++suffix) root = parent / (stamp + "-" + std::to_string(suffix));
   }
   RunDirectory run(root);  // from here on, a throw removes the folder again
+  run.lock_.emplace(root);
   if (!parent_existed) run.created_parent_ = parent;
   run.set("scene", json_string(scene.name()));
   run.set("scene_file", json_string(fs::absolute(scene.file()).string()));
@@ -135,10 +137,11 @@ RunDirectory RunDirectory::create(const fs::path& results_root, const Scene& sce
   return run;
 }
 
-RunDirectory RunDirectory::reopen(const fs::path& directory) {
+RunDirectory RunDirectory::reopen(const fs::path& directory, RunLock lock) {
   if (!fs::is_directory(directory))
     throw std::runtime_error("cannot reopen run directory " + directory.string() + ": no such folder");
   RunDirectory run(directory);
+  run.lock_.emplace(std::move(lock));
   run.committed_ = true;
   run.fields_ = read_run_json(run.path("run.json"));
   for (const auto& [field, literal] : run.fields_)
@@ -158,14 +161,25 @@ void RunDirectory::set(const std::string& field, const std::string& json_literal
   fields_.emplace_back(field, json_literal);
 }
 
+// By rename, so a crash never leaves half a run.json; on a full disk, where the new copy has
+// no room beside the old one, in place (the old one's space takes the new one), so that a
+// run that failed for want of space still closes its run.json as failed.
 void RunDirectory::write_run_json() const {
-  write_file_atomically(path("run.json"), [&](std::ostream& out) {
+  const auto write = [&](std::ostream& out) {
     out << "{\n";
     for (std::size_t i = 0; i < fields_.size(); ++i)
       out << "  " << json_string(fields_[i].first) << ": " << fields_[i].second
           << (i + 1 < fields_.size() ? ",\n" : "\n");
     out << "}\n";
-  });
+  };
+  try {
+    write_file_atomically(path("run.json"), write);
+  } catch (const WriteError&) {
+    std::ofstream out(path("run.json"), std::ios::trunc);
+    write(out);
+    out.flush();
+    if (!out) throw_write_error(path("run.json"));
+  }
 }
 
 double RunDirectory::wall_seconds() const { return earlier_wall_seconds_ + steady_seconds() - started_; }

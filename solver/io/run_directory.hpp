@@ -10,7 +10,8 @@
 // It is created only from a validated Scene, holds scene.ini (the resolved
 // scene, see Scene::write_resolved) and run.json (scene, run id, git revision,
 // build type, host, thread count, start time, status; at close also the end
-// time and wall time). Until commit() it is a guard: destroyed uncommitted (the
+// time and wall time). The folder is locked (run_lock.hpp) while the RunDirectory lives: a
+// second process on it is refused. Until commit() it is a guard: destroyed uncommitted (the
 // run threw before writing anything meaningful) it removes the whole folder.
 #include <filesystem>
 #include <optional>
@@ -18,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/run_lock.hpp"
 #include "io/scene.hpp"
 
 namespace biofsi::io {
@@ -43,10 +45,11 @@ public:
   static RunDirectory create(const std::filesystem::path& results_root, const Scene& scene, const RunInfo& info = {},
                              const std::optional<std::string>& run_id = {});
 
-  // Reopens a folder made by create() (for resume). It is committed from the
+  // Reopens a folder made by create() (for resume), whose lock the caller took first (so it
+  // can check the folder's checkpoint before run.json changes). It is committed from the
   // start; run.json gets status "running" and a "resumed" time, and close()
   // adds this invocation's wall time to the earlier ones.
-  static RunDirectory reopen(const std::filesystem::path& directory);
+  static RunDirectory reopen(const std::filesystem::path& directory, RunLock lock);
 
   RunDirectory(RunDirectory&& other) noexcept;
   RunDirectory& operator=(RunDirectory&&) = delete;
@@ -74,6 +77,7 @@ private:
   double wall_seconds() const;
 
   std::filesystem::path root_;
+  std::optional<RunLock> lock_;
   bool committed_ = false, closed_ = false, active_ = true;
   std::filesystem::path created_parent_;                     // the scene folder, if create() made it
   std::vector<std::pair<std::string, std::string>> fields_;  // run.json, in order

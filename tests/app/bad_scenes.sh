@@ -13,6 +13,10 @@
 #             smoke case runs one period and writes its four tables
 #   ctc       `biofsi ctc`: bad chapter-6 scenes exit 2 and leave nothing; a small
 #             straight vessel runs, writes its tables and keeps the fluids apart
+#   lifecycle faults injected into run, cilium and ctc (lifecycle.sh): corrupt, cut and
+#             foreign checkpoints, a resume of a finished or a running run, signals in
+#             setup and twice in a row, a series cut mid-row, a file past its size limit,
+#             and a killed-and-resumed cilium run byte for byte against a straight one
 # usage: bad_scenes.sh BIOFSI SCENES_DIR [GROUP ...]   (no group: all)
 set -uo pipefail
 
@@ -22,7 +26,8 @@ shift 2
 biofsi=$(realpath "$biofsi")
 scenes=$(realpath "$scenes")
 groups=("$@")
-[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc)
+[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc lifecycle)
+source "$(dirname "${BASH_SOURCE[0]}")/lifecycle.sh"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

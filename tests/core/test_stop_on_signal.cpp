@@ -1,5 +1,6 @@
-// A signal during a run sets the stop request instead of killing the process, and the
-// handlers in place before come back afterwards.
+// A signal during a run sets the stop request instead of killing the process, further signals
+// are only counted, a nested guard keeps the request, and the handlers in place before come
+// back afterwards.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -28,6 +29,24 @@ TEST(StopOnSignal, ASignalRequestsAStopAndTheOldHandlerComesBack) {
   std::raise(SIGINT);
   EXPECT_TRUE(again.requested());
   std::signal(SIGTERM, SIG_DFL);
+}
+
+TEST(StopOnSignal, FurtherSignalsAreCountedNotFatal) {
+  const StopOnSignal stop;
+  std::raise(SIGINT);
+  std::raise(SIGINT);  // the default action would end this test program
+  std::raise(SIGTERM);
+  EXPECT_TRUE(stop.requested());
+  EXPECT_EQ(stop.signals(), 3);
+  EXPECT_EQ(stop_signal_name(), "SIGINT");
+}
+
+TEST(StopOnSignal, ANestedGuardKeepsARequestMadeDuringSetup) {
+  const StopOnSignal command;
+  std::raise(SIGTERM);
+  const StopOnSignal loop;
+  EXPECT_TRUE(loop.requested());
+  EXPECT_THROW(stop_point("setup"), Interrupted);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "flow/checkpoint.hpp"
+#include "io/checkpoint_file.hpp"
 
 using namespace biofsi;
 
@@ -59,6 +60,6 @@ TEST(Checkpoint, RefusesAFileOfAnotherSetup) {
   auto other = setup();
   other.extent.nx = 8;
   flow::Fluid b(other);
-  EXPECT_THROW(flow::load_checkpoint(b, file), std::runtime_error);
+  EXPECT_THROW(flow::load_checkpoint(b, file), io::CheckpointError);
   std::filesystem::remove(file);
 }

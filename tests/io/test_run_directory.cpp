@@ -1,6 +1,7 @@
 // Run directories: removed when the run throws before commit, kept after,
 // with the resolved scene and run.json; reopen for resume.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <regex>
 
@@ -128,7 +129,8 @@ TEST(RunDirectory, ReopenForResumeKeepsFieldsAndAddsWallTime) {
   const std::string before = testing::read_text(root / "run.json");
   const double wall_before = std::stod(before.substr(before.find("\"wall_time_s\": ") + 15));
   {
-    RunDirectory again = RunDirectory::reopen(root);
+    RunDirectory again = RunDirectory::reopen(root, RunLock(root));
+    EXPECT_THROW(RunLock{root}, RunFolderInUse);  // the folder has its owner
     EXPECT_EQ(again.run_id(), "r");
     EXPECT_TRUE(again.committed());
     const std::string running = testing::read_text(root / "run.json");
@@ -141,7 +143,27 @@ TEST(RunDirectory, ReopenForResumeKeepsFieldsAndAddsWallTime) {
   EXPECT_NE(after.find("\"status\": \"finished\""), std::string::npos);
   EXPECT_GE(std::stod(after.substr(after.find("\"wall_time_s\": ") + 15)), wall_before);
   EXPECT_TRUE(fs::exists(root / "scene.ini"));
-  EXPECT_THROW(RunDirectory::reopen(results / "channel" / "nope"), std::runtime_error);
+  const fs::path nope = results.path() / "channel" / "nope";
+  EXPECT_THROW(RunDirectory::reopen(nope, RunLock(nope)), std::runtime_error);
+}
+
+// One process owns a run folder; its lock goes with the RunDirectory, not with the folder.
+TEST(RunDirectory, IsLockedWhileItLives) {
+  TempDir results;
+  fs::path root;
+  {
+    RunDirectory run = RunDirectory::create(results.path(), good_scene(), {"rev1", "Debug", 2}, "r");
+    root = run.root();
+    try {
+      RunLock second(root);
+      ADD_FAILURE() << "a second lock on a live run folder was granted";
+    } catch (const RunFolderInUse& e) {
+      EXPECT_NE(std::string(e.what()).find("is in use by process " + std::to_string(::getpid())), std::string::npos)
+          << e.what();
+    }
+    run.close(RunOutcome::finished);
+  }
+  EXPECT_NO_THROW(RunLock{root});
 }
 
 }  // namespace
