@@ -8,6 +8,7 @@
 #include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "app/ctc_scene.hpp"
+#include "app/disk_space.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
 #include "core/stop_on_signal.hpp"
@@ -23,6 +24,7 @@ int ctc_command(const CommandLine& cl) {
              ctc::to_string(p.vessel), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt, p.run.seed,
              p.run.max_time / p.fluid.dt);
   std::fflush(stdout);
+  check_disk_space(scene, "run.max_time", cl.results, ctc_output_bytes(p));
   core::stop_point("setup, before the run folder was made");
   io::RunDirectory run = create_run_directory(cl, scene);
   run.commit();

@@ -1,6 +1,6 @@
 #include "app/disk_space.hpp"
 
-#include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -41,6 +41,14 @@ double cilium_output_bytes(const CiliumCase& c, const cilium::LatticeSetup& s) {
   const double fields = double(k.fields_per_period) * cells * field_bytes_per_cell;
   const double checkpoint = fluid_memory_bytes(s.extent) * (1 + column / cells);
   return series + fields + 2 * checkpoint;
+}
+
+double ctc_output_bytes(const ctc::CtcParameters& p) {
+  const double rows = p.run.max_time / p.run.sample_interval + 1;
+  const double snapshots = p.run.snapshot_interval > 0 ? p.run.max_time / p.run.snapshot_interval + 1 : 0;
+  const double vertices = 10 * std::pow(4.0, p.cell.mesh_level) + 2;  // the icosphere's
+  // A series row and a few bond events per sample; a snapshot's vertex with its triangles.
+  return rows * 2 * csv_row_bytes + snapshots * vertices * 4 * csv_row_bytes;
 }
 
 void check_disk_space(const io::Scene& scene, const std::string& key, const std::filesystem::path& folder,

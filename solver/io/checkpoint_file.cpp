@@ -1,5 +1,6 @@
 #include "io/checkpoint_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 
@@ -177,9 +178,8 @@ void CheckpointReader::read(const std::string& section, const std::function<void
     in.seekg(std::streamoff(e.offset));
     read(in);
     if (!in || std::uint64_t(in.tellg()) != e.offset + e.size)
-      fail("section '" + section + "' does not fit this run (read " +
-           std::to_string(std::int64_t(in ? std::uint64_t(in.tellg()) - e.offset : 0)) + " of " +
-           std::to_string(e.size) + " bytes)");
+      fail("section '" + section + "' does not fit this run (its " + std::to_string(e.size) +
+           " bytes are not what this run reads)");
     return;
   }
   fail("no section '" + section + "'");

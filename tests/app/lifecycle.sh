@@ -210,6 +210,8 @@ lifecycle_disk_space() {
     cilium "$scenes/cilium/smoke.ini" --set run.max_periods=2000000000
   expect_bad "disk space: run" "key 'run.steps' = '1000000000000' plans about" \
     run "$scenes/good_channel.ini" --set run.steps=1000000000000 --set output.vtk_every=1
+  expect_bad "disk space: ctc" "key 'run.max_time' = '1e+12' plans about" \
+    ctc "$scenes/ctc/small.ini" --set run.max_time=1e12
 }
 
 group_lifecycle() {

@@ -47,5 +47,23 @@ TEST(StudyCheckpoint, TruncateSeriesKeepsTheHeaderAndTheCheckpointedCycles) {
   std::filesystem::remove(file);
 }
 
+// A row cut by a kill or a full disk (no line break) goes, even within the checkpointed cycles.
+TEST(StudyCheckpoint, TruncateSeriesDropsARowCutMidway) {
+  const auto file = std::filesystem::temp_directory_path() / "biofsi_test_truncate_half_row.csv";
+  std::ofstream(file) << "cycle,t\n0,0.1\n0,0.2\n1,1.";
+  truncate_series(file, 2);
+  std::stringstream kept;
+  kept << std::ifstream(file).rdbuf();
+  EXPECT_EQ(kept.str(), "cycle,t\n0,0.1\n0,0.2\n");
+  std::filesystem::remove(file);
+}
+
+TEST(StudyLoop, StudyEndIsThePolicysRule) {
+  EXPECT_EQ(study_end(1, INFINITY, 1, 2, 0.01), std::nullopt);
+  EXPECT_EQ(study_end(2, INFINITY, 1, 2, 0.01), StudyEnd::max_periods);
+  EXPECT_EQ(study_end(2, 0.001, 1, 8, 0.01), StudyEnd::periodic);
+  EXPECT_EQ(study_end(2, 0.001, 3, 8, 0.01), std::nullopt);  // periodic only after min_periods
+}
+
 }  // namespace
 }  // namespace biofsi::cilium
