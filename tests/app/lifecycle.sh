@@ -55,14 +55,15 @@ ends_whole() { [[ -s $1 && $(tail -c 1 "$1" | od -An -tx1 | tr -d ' ') == 0a && 
 
 flip_bit() { python3 -c "import sys; p = sys.argv[1]; b = bytearray(open(p, 'rb').read()); b[int(sys.argv[2])] ^= 1; open(p, 'wb').write(b)" "$@"; }
 
-# same_outputs NAME A B: every table and the checkpoint of run A equal run B's (summary.csv
-# without its two timing rows, wall_seconds and ib_over_fluid_time, the only numbers that are
-# not the physics').
+# same_outputs NAME A B: every file of run A equals run B's: the tables, the VTK fields, the
+# checkpoint (not run.json and its times; summary.csv without its two timing rows, wall_seconds
+# and ib_over_fluid_time, the only numbers that are not the physics').
 same_outputs() {
   local name=$1 a=$2 b=$3 f
-  for f in series.csv profiles.csv osi.csv checkpoint/study.ckpt; do
+  for f in $(cd "$a" && find . -type f ! -name run.json ! -name .lock ! -name summary.csv | sort); do
     cmp -s "$a/$f" "$b/$f" || { fail "$name: $f differs"; return 1; }
   done
+  [[ -s $a/series.csv && -s $a/checkpoint/study.ckpt && -s $a/fields/flow_0.vti ]] || { fail "$name: outputs missing"; return 1; }
   local timing='^(wall_seconds|ib_over_fluid_time),'
   cmp -s <(grep -Ev "$timing" "$a/summary.csv") <(grep -Ev "$timing" "$b/summary.csv") \
     || { fail "$name: summary.csv differs (timing rows aside)"; return 1; }

@@ -6,9 +6,14 @@
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
+#include <string>
 
 #include "io/csv_writer.hpp"
+#include "io/write_error.hpp"
 #include "test_support.hpp"
 
 namespace biofsi::io {
@@ -90,6 +95,35 @@ TEST(CsvWriter, TenSignificantDigits) {
   TempDir dir;
   { CsvWriter(dir / "p.csv", {"x", "y"}).row({M_PI, -1.0 / 3e12}); }
   EXPECT_EQ(testing::read_text(dir / "p.csv"), "x,y\n3.141592654,-3.333333333e-13\n");
+}
+
+// A write the disk takes only in part (here: past a file-size limit of 1000 bytes) is a
+// WriteError naming the file, and the file is cut back to its last whole row.
+TEST(CsvWriter, AFailedWriteLeavesOnlyWholeRows) {
+  TempDir dir;
+  const auto file = dir / "full.csv";
+  rlimit before{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead
+  rlimit limit = before;
+  limit.rlim_cur = 1000;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limit), 0);
+  std::string why;
+  {
+    CsvWriter w(file, {"a", "b", "c"});
+    try {
+      for (int k = 0; k < 1000; ++k) w.row({k * 1.0 / 3, -k / 7.0, 1e-300 * k});
+    } catch (const WriteError& e) {
+      why = e.what();
+    }
+  }
+  setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(why, "file size limit exceeded writing " + file.string());
+  const std::string text = testing::read_text(file);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  EXPECT_LE(text.size(), 1000u);
 }
 
 }  // namespace
