@@ -28,7 +28,8 @@ refused() {
 }
 
 # signalled DELAY SIGNALS ARGS...: starts biofsi ARGS, waits DELAY s (or, when DELAY is a
-# path, until that file exists), sends each of SIGNALS 20 ms apart; rc = its exit code.
+# path, until that file exists: the time loop has begun), sends each of SIGNALS 20 ms apart;
+# rc = its exit code.
 signalled() {
   local delay=$1 signals=$2 s k
   shift 2
@@ -151,16 +152,17 @@ lifecycle_signals() {
   signalled 0.3 INT ctc "$scenes/ctc/small.ini" --results "$results" --run-id setup --set run.equilibration_steps=1500
   interrupted "ctc SIGINT during setup" "$dir" "interrupted by SIGINT during the ctc setup" && pass "ctc SIGINT during setup"
   dir="$results/small/twice"
-  signalled 1.5 "INT INT" ctc "$scenes/ctc/small.ini" --results "$results" --run-id twice --set run.max_time=1000
+  signalled "$dir/series.csv" "INT INT" ctc "$scenes/ctc/small.ini" --results "$results" --run-id twice --set run.max_time=1000
   interrupted "ctc double SIGINT" "$dir" "ctc: interrupted by a signal at t =" && [[ -s $dir/summary.csv ]] \
     && pass "ctc double SIGINT: exit 4, summary.csv written, run.json interrupted"
   dir="$results/good_channel/twice"
-  signalled 0.5 "INT INT" run "$scenes/good_channel.ini" --results "$results" --run-id twice --set run.steps=100000000
+  signalled "$dir/probes.csv" "INT INT" run "$scenes/good_channel.ini" --results "$results" --run-id twice \
+    --set run.steps=100000000
   interrupted "run double SIGINT" "$dir" "interrupted by SIGINT at step" && ends_whole "$dir/probes.csv" \
     && pass "run double SIGINT: exit 4, run.json interrupted, probes.csv whole rows"
   # GNU timeout signals the program, then its whole process group: two signals at once.
   dir="$results/good_channel/timeout"
-  timeout --preserve-status -s INT 0.5 "$biofsi" run "$scenes/good_channel.ini" --results "$results" --run-id timeout \
+  timeout --preserve-status -s INT 1 "$biofsi" run "$scenes/good_channel.ini" --results "$results" --run-id timeout \
     --set run.steps=100000000 >"$work/out" 2>"$work/err"
   rc=$?
   interrupted "run under GNU timeout" "$dir" "interrupted by SIGINT at step" && pass "run under GNU timeout: exit 4, run.json interrupted"
