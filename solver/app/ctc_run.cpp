@@ -9,8 +9,10 @@
 #include "app/commands.hpp"
 #include "app/ctc_checks.hpp"
 #include "app/ctc_scene.hpp"
+#include "app/disk_space.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
+#include "core/stop_on_signal.hpp"
 #include "ctc/transit.hpp"
 #include "io/run_directory.hpp"
 
@@ -24,6 +26,8 @@ int ctc_command(const CommandLine& cl) {
              ctc::to_string(p.vessel), p.fluid.force_density, p.cell.membrane.bending_stiffness, p.fluid.dt, p.run.seed,
              p.run.max_time / p.fluid.dt);
   std::fflush(stdout);
+  check_disk_space(scene, "run.max_time", cl.results, ctc_output_bytes(p));
+  core::stop_point("setup, before the run folder was made");
   io::RunDirectory run = create_run_directory(cl, scene);
   run.commit();
   return run_study_and_close(run, scene, [&] {
