@@ -15,11 +15,14 @@
 #include "app/commands.hpp"
 #include "app/ctc_checks.hpp"
 #include "app/ctc_scene.hpp"
+#include "app/disk_space.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
+#include "core/stop_on_signal.hpp"
 #include "ctc/transit.hpp"
 #include "ctc/transit_checkpoint.hpp"
 #include "io/run_directory.hpp"
+#include "io/run_lock.hpp"
 
 namespace biofsi::app {
 
@@ -67,6 +70,7 @@ int resume(const CommandLine& cl) {
   const io::Scene scene = io::Scene::load(ctc_scene_schema(), cl.scene, cl.overrides);
   const ctc::CtcParameters p = build_ctc_case(scene);
   check_ctc_run(scene, p);
+  io::RunLock lock(*cl.resume);  // owned before anything is read: a running run is refused
   const std::filesystem::path file = ctc::checkpoint_file(*cl.resume);
   if (!std::filesystem::exists(file)) throw UsageError(where + "no checkpoint there (checkpoint/ctc_state.bin)");
   ctc::TransitStart start;
@@ -81,7 +85,7 @@ int resume(const CommandLine& cl) {
     throw UsageError(where + e.what());
   }
   print_start(p, start.system->step_count());
-  io::RunDirectory run = io::RunDirectory::reopen(*cl.resume);
+  io::RunDirectory run = io::RunDirectory::reopen(*cl.resume, std::move(lock));
   return run_and_close(run, scene, [&] { return std::move(start); });
 }
 
@@ -92,7 +96,9 @@ int ctc_command(const CommandLine& cl) {
   const io::Scene scene = io::Scene::load(ctc_scene_schema(), cl.scene, cl.overrides);
   const ctc::CtcParameters p = build_ctc_case(scene);
   check_ctc_run(scene, p);
+  check_disk_space(scene, "run.max_time", cl.results, ctc_output_bytes(p));
   print_start(p, 0);
+  core::stop_point("setup, before the run folder was made");
   io::RunDirectory run = create_run_directory(cl, scene);
   return run_and_close(run, scene, [&] { return ctc::TransitStart::fresh(p); });
 }

@@ -1,14 +1,12 @@
 #pragma once
 // The checkpoint of a transit (run.checkpoint_every; `biofsi ctc --resume RUN_FOLDER`):
-// <run>/checkpoint/ctc_state.bin, written whole by rename (io/atomic_file.hpp), so a kill while
-// writing leaves the previous one. Its format is here and nowhere else:
-//   header   magic "BFCTCCK1", format version, the case's fingerprint, the step, whether the run
-//            ended, how far the writers had got (WrittenSoFar: the tables' bytes, the snapshots),
-//            the payload's byte count, and an FNV-1a checksum of the header's bytes;
-//   payload  the state of transit_state.hpp: the system, then the sampler (none once ended:
-//            there is nothing to continue).
-// Binary, in this machine's byte order. The payload is written and read by the ostream/istream
-// functions of transit_state.hpp, so the file can move into another container unchanged.
+// <run>/checkpoint/ctc_state.bin, one io/checkpoint_file.hpp file of kind "ctc transit" (its
+// format version, a CRC-32 per section, written whole by rename: a kill while writing leaves
+// the previous one, and a flipped bit anywhere is refused). Its sections:
+//   header   the case's fingerprint, the step, whether the run ended, how far the writers had
+//            got (WrittenSoFar: the tables' bytes, the snapshots);
+//   system, sampler   the state of transit_state.hpp (none once ended: nothing to continue).
+// Binary, in this machine's byte order.
 #include <cstdint>
 #include <filesystem>
 #include <string_view>
@@ -34,8 +32,8 @@ std::uint64_t checkpoint_fingerprint(std::string_view text);
 void write_checkpoint(const std::filesystem::path& file, const CheckpointHeader& header, const CtcSystem& system,
                       const TransitSampler& sampler);
 
-// The header alone, checked (magic, version, checksum, the file's length): std::runtime_error
-// naming the file and what is wrong.
+// The header, after the whole file verified (io::CheckpointReader: magic, version, kind, every
+// section's size and CRC): io::CheckpointError (a std::runtime_error) naming the file and what is wrong.
 CheckpointHeader read_checkpoint_header(const std::filesystem::path& file);
 
 // The start of a resumed transit: the checkpoint of `run_folder` (not ended, of the case with

@@ -16,6 +16,10 @@
 #   ctc_resume  `biofsi ctc --resume`: a run stopped by SIGTERM and one killed (SIGKILL)
 #             after a checkpoint, each resumed, write what the uninterrupted run wrote,
 #             byte for byte; the refusals (no, truncated, damaged checkpoint; a finished run)
+#   lifecycle faults injected into run, cilium and ctc (lifecycle.sh): corrupt, cut and
+#             foreign checkpoints, a resume of a finished or a running run, signals in
+#             setup and twice in a row, a series cut mid-row, a file past its size limit,
+#             and a killed-and-resumed cilium run byte for byte against a straight one
 # usage: bad_scenes.sh BIOFSI SCENES_DIR [GROUP ...]   (no group: all)
 set -uo pipefail
 
@@ -25,7 +29,8 @@ shift 2
 biofsi=$(realpath "$biofsi")
 scenes=$(realpath "$scenes")
 groups=("$@")
-[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc ctc_resume)
+[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc ctc_resume lifecycle)
+source "$(dirname "${BASH_SOURCE[0]}")/lifecycle.sh"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -181,11 +186,11 @@ group_ctc_resume() {
   cp "$bad/run.json" "$work/run.json"
   cp "$state" "$work/state.bin"
   head -c $(($(stat -c %s "$state") / 2)) "$work/state.bin" >"$state"
-  expect_bad ctc_resume_truncated "ctc_state.bin holds" ctc --resume "$bad"
+  expect_bad ctc_resume_truncated "ctc_state.bin: truncated" ctc --resume "$bad"
   cp "$work/state.bin" "$state" && flip_byte "$state" 0
-  expect_bad ctc_resume_flipped_magic "is not a ctc checkpoint" ctc --resume "$bad"
-  cp "$work/state.bin" "$state" && flip_byte "$state" 20  # in the step
-  expect_bad ctc_resume_flipped_header "is damaged (its header checksum differs)" ctc --resume "$bad"
+  expect_bad ctc_resume_flipped_magic "not a biofsi checkpoint" ctc --resume "$bad"
+  cp "$work/state.bin" "$state" && flip_byte "$state" $(($(stat -c %s "$state") / 2))  # in the particles
+  expect_bad ctc_resume_flipped_state "bad checksum in section 'system'" ctc --resume "$bad"
   rm "$state"
   expect_bad ctc_resume_no_checkpoint "no checkpoint there (checkpoint/ctc_state.bin)" ctc --resume "$bad"
   cp "$work/state.bin" "$state"

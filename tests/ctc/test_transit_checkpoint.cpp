@@ -1,5 +1,5 @@
 // The checkpoint file (ctc/transit_checkpoint.hpp): its header reads back as written, a flip
-// of any header byte and a file of another length are refused, and resume_start continues a
+// of any byte (header or state) and a file of another length are refused, and resume_start continues a
 // saved system at its step only for the case it was written for. The payload's bit-exactness is
 // test_transit_state.cpp's; the command line's resume is tests/app/bad_scenes.sh, group ctc_resume.
 #include <gtest/gtest.h>
@@ -61,7 +61,7 @@ TEST(TransitCheckpoint, HeaderReadsBackAndAnyFlippedHeaderByteIsRefused) {
   EXPECT_TRUE(back.ended);
   EXPECT_EQ(back.written.table_bytes, h.written.table_bytes);
   EXPECT_EQ(back.written.snapshots, h.written.snapshots);
-  const std::string bytes = bytes_of(file);  // an ended run's file is its header alone
+  const std::string bytes = bytes_of(file);  // an ended run's file is its header section alone
   for (std::size_t k = 0; k < bytes.size(); ++k) {
     std::string flipped = bytes;
     flipped[k] = static_cast<char>(flipped[k] ^ 0x10);
@@ -87,6 +87,12 @@ TEST(TransitCheckpoint, ResumeStartContinuesTheSavedStepOfItsOwnCaseOnly) {
   EXPECT_THROW(resume_start(p, folder.path, h.fingerprint + 1), std::runtime_error);  // another scene's
 
   const std::string bytes = bytes_of(file);
+  for (const std::size_t k : {bytes.size() / 3, bytes.size() / 2, bytes.size() - 5}) {  // in the state
+    std::string flipped = bytes;
+    flipped[k] = static_cast<char>(flipped[k] ^ 0x01);
+    write_bytes(file, flipped);
+    EXPECT_THROW(resume_start(p, folder.path, h.fingerprint), std::runtime_error) << "byte " << k;
+  }
   write_bytes(file, bytes.substr(0, bytes.size() - 1));
   EXPECT_THROW(read_checkpoint_header(file), std::runtime_error);  // truncated
   write_bytes(file, bytes + '\0');
