@@ -117,9 +117,9 @@ group_ctc() {
   else fail "ctc interrupted: exit $rc, $(tail -c 300 "$work/err")"; fi
 }
 
-# same_outputs NAME A B: every table, snapshot and the summary of run folder B equal A's, byte
+# same_ctc_outputs NAME A B: every ctc table, snapshot and the summary of run folder B equal A's, byte
 # for byte; summary.csv without its column 16, `seconds` (the wall time).
-same_outputs() {
+same_ctc_outputs() {
   local name=$1 a=$2 b=$3 f
   for f in series.csv bond_events.csv leaks.csv bond_histogram.csv membrane.pvd membrane_000{0,1,2,3}.vtp; do
     cmp -s "$a/$f" "$b/$f" || { fail "$name: $f differs from the uninterrupted run's"; return; }
@@ -167,14 +167,14 @@ group_ctc_resume() {
     || { fail "ctc resume: exit $? ($(cat "$work/out") $(tail -c 300 "$work/err"))"; return; }
   grep -q '"status": "finished"' "$part/run.json" && grep -q '"resumed"' "$part/run.json" \
     || { fail "ctc resume: run.json is not finished and resumed"; return; }
-  same_outputs "ctc resume after SIGTERM" "$straight" "$part"
+  same_ctc_outputs "ctc resume after SIGTERM" "$straight" "$part"
   # SIGKILL after the checkpoint of step 25, once series.csv has the row of step 30 (header
   # and steps 0, 10, 20, 30): the resume cuts the tables back to the checkpoint (that of step
   # 25, or a later one on a machine slow to send the signal).
   stop_after_checkpoint KILL killed 5 "$c" "${quick[@]}" --set run.checkpoint_every=25
   "$biofsi" ctc --resume "$killed" >"$work/out" 2>"$work/err" && grep -qE "from step (25|50|75|100|125) up to" "$work/out" \
     || { fail "ctc resume after SIGKILL: exit $? ($(cat "$work/out") $(tail -c 300 "$work/err"))"; return; }
-  same_outputs "ctc resume after SIGKILL" "$straight" "$killed"
+  same_ctc_outputs "ctc resume after SIGKILL" "$straight" "$killed"
   # Nothing left to run: exit 0, run.json as it was.
   cp "$part/run.json" "$work/run.json"
   if "$biofsi" ctc --resume "$part" >"$work/out" 2>"$work/err" && grep -q "nothing left to run" "$work/out" \
