@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "cilium/study_summary.hpp"
+#include "cilium/study_watchdog.hpp"
 #include "core/stop_on_signal.hpp"
 
 namespace biofsi::cilium {
@@ -19,9 +20,16 @@ void check_stable(const flow::Fluid& fluid, long step, const char* which) {
 
 // Steps both channels up to step `target`; a stop request ends the run after a whole step
 // (a resume continues from the last whole cycle's checkpoint).
+// The cilium's watchdog (study_watchdog.hpp) runs after every step, the fluid's at every sample.
 void step_to(StudyChannels& channels, long target, io::ProgressLine& progress, int checkpointed) {
-  while (channels.channel.step_count() < target) {
-    channels.channel.step();
+  auto& channel = channels.channel;
+  while (channel.step_count() < target) {
+    try {
+      channel.step();
+    } catch (const structure::FilamentUnstable& e) {
+      throw_unstable(channel, e.what());
+    }
+    if (channel.has_cilium()) check_cilium(channel);
     if (channels.reference) channels.reference->step();
     progress.update(std::uint64_t(channels.channel.step_count()));
     if (core::stop_requested())
@@ -59,9 +67,9 @@ LoopOutcome run_cycles(StudyChannels& channels, CycleSampler& sampler, SampleWri
     writers.start_cycle();
     for (int k = 0; k < S; ++k) {
       step_to(channels, std::lround(double(++o.last.sample) * T / S), progress, cycle);
+      check_stable(channels.channel.fluid(), channels.channel.step_count(), "cilium channel");
       writers.write(cycle, k, sampler.sample(k));
     }
-    check_stable(channels.channel.fluid(), channels.channel.step_count(), "cilium channel");
     o.recorded = sampler.take();
     auto deflection = o.recorded.column(&CiliumSample::tip_deflection);
     o.change = o.last.deflection.empty() ? INFINITY : cycle_change(o.last.deflection, deflection);

@@ -1,6 +1,8 @@
 #include "ibm/immersed_filament.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace biofsi::ibm {
@@ -28,6 +30,12 @@ void ImmersedFilament::update(LagrangianPoints& points) {
                            "': update() needs the coupling's U*, rho and lambda of every point");
   for (Eigen::Index i = 0; i < np; ++i)
     drag_coefficient_[i] = 2.0 * points.lambda[i] * points.density[i] * volume_[i] / filament_.lumped_length(i);
+  // A non-finite fluid velocity or density at a point is the fluid's instability reaching the
+  // body, not a bad argument: said as such (the run stops unstable, exit 3).
+  for (Eigen::Index i = 0; i < np; ++i)
+    if (!std::isfinite(drag_coefficient_[i]) || !points.unforced.col(i).allFinite())
+      throw structure::FilamentUnstable("immersed filament '" + name_ + "': the fluid's velocity or density at point " +
+                                        std::to_string(i) + " is not finite (the fluid went unstable around it)");
   filament_.set_drag(drag_coefficient_, points.unforced);
   filament_.reset_drag_impulse();
   substeps_ = filament_.advance(1.0);
