@@ -10,23 +10,19 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint_file.hpp"
 
+#include "core/binary_stream.hpp"
+
 namespace biofsi::cilium {
 namespace {
 
-template <class T>
-void put(std::ostream& out, const T& value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof value);
-}
-template <class T>
-void get(std::istream& in, T& value) {
-  in.read(reinterpret_cast<char*>(&value), sizeof value);
-}
+using core::get_binary;
+using core::put_binary;
 
 void write_progress(std::ostream& out, const StudyProgress& now) {
-  put(out, now.periods);
-  put(out, now.sample);
-  put(out, now.change);
-  put(out, std::uint64_t(now.deflection.size()));
+  put_binary(out, now.periods);
+  put_binary(out, now.sample);
+  put_binary(out, now.change);
+  put_binary(out, std::uint64_t(now.deflection.size()));
   out.write(reinterpret_cast<const char*>(now.deflection.data()),
             std::streamsize(sizeof(double) * now.deflection.size()));
 }
@@ -34,12 +30,11 @@ void write_progress(std::ostream& out, const StudyProgress& now) {
 StudyProgress read_progress(const io::CheckpointReader& reader) {
   StudyProgress p;
   reader.read("progress", [&](std::istream& in) {
-    std::uint64_t n = 0;
-    get(in, p.periods);
-    get(in, p.sample);
-    get(in, p.change);
-    get(in, n);
-    if (!in || n > (1u << 24)) return;  // the reader reports the section as not fitting
+    p.periods = get_binary<decltype(p.periods)>(in);
+    p.sample = get_binary<decltype(p.sample)>(in);
+    p.change = get_binary<decltype(p.change)>(in);
+    const auto n = get_binary<std::uint64_t>(in);
+    if (n > (1u << 24)) return;  // the reader reports the section as not fitting
     p.deflection.resize(n);
     in.read(reinterpret_cast<char*>(p.deflection.data()), std::streamsize(sizeof(double) * n));
   });

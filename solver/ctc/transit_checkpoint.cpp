@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
+#include "core/binary_stream.hpp"
 #include "ctc/transit_state.hpp"
 #include "io/checkpoint_file.hpp"
 
@@ -12,32 +12,23 @@ namespace {
 
 constexpr const char* kind = "ctc transit";
 
-template <class T>
-void put(std::ostream& out, const T& value) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  out.write(reinterpret_cast<const char*>(&value), sizeof value);
-}
-
-template <class T>
-T get(std::istream& in) {
-  T value{};
-  in.read(reinterpret_cast<char*>(&value), sizeof value);
-  return value;
-}
+using core::get_binary;
+using core::put_binary;
 
 void write_header(std::ostream& out, const CheckpointHeader& h) {
-  put(out, h.fingerprint), put(out, static_cast<std::int64_t>(h.step)), put(out, static_cast<std::uint8_t>(h.ended));
-  for (const std::uint64_t b : h.written.table_bytes) put(out, b);
-  put(out, h.written.snapshots);
+  put_binary(out, h.fingerprint), put_binary(out, static_cast<std::int64_t>(h.step)),
+      put_binary(out, static_cast<std::uint8_t>(h.ended));
+  for (const std::uint64_t b : h.written.table_bytes) put_binary(out, b);
+  put_binary(out, h.written.snapshots);
 }
 
 CheckpointHeader read_header(std::istream& in) {
   CheckpointHeader h;
-  h.fingerprint = get<std::uint64_t>(in);
-  h.step = static_cast<long>(get<std::int64_t>(in));
-  h.ended = get<std::uint8_t>(in) != 0;
-  for (std::uint64_t& b : h.written.table_bytes) b = get<std::uint64_t>(in);
-  h.written.snapshots = get<std::uint64_t>(in);
+  h.fingerprint = get_binary<std::uint64_t>(in);
+  h.step = static_cast<long>(get_binary<std::int64_t>(in));
+  h.ended = get_binary<std::uint8_t>(in) != 0;
+  for (std::uint64_t& b : h.written.table_bytes) b = get_binary<std::uint64_t>(in);
+  h.written.snapshots = get_binary<std::uint64_t>(in);
   return h;
 }
 

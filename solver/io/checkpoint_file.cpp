@@ -176,7 +176,13 @@ void CheckpointReader::read(const std::string& section, const std::function<void
     if (e.name != section) continue;
     std::ifstream in(file_, std::ios::binary);
     in.seekg(std::streamoff(e.offset));
-    read(in);
+    try {
+      read(in);
+    } catch (const CheckpointError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // the reader's own refusal (a stream ending early, a bad length)
+      fail("section '" + section + "': " + e.what());
+    }
     if (!in || std::uint64_t(in.tellg()) != e.offset + e.size)
       fail("section '" + section + "' does not fit this run (its " + std::to_string(e.size) +
            " bytes are not what this run reads)");

@@ -4,7 +4,8 @@
 # Usage: validation/bench/run.sh BUILD_DIR OUT_DIR [LAMMPS]
 #   BUILD_DIR  the CMake build folder (configured with -DBIOFSI_WITH_PALABOS_BENCH=ON
 #              for the Palabos rows)
-#   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, dpd_ratios.csv, ctc.csv, machine.txt, *.log,
+#   OUT_DIR    receives stream.csv, lbm.csv, ratios.csv, dpd.csv, dpd_ratios.csv, ctc.csv, ctc_ratios.csv,
+#              machine.txt, *.log,
 #              lbm.png/.pdf and the accuracy-cost files of accuracy.sh
 #   LAMMPS     optional path to an lmp binary with pair_style dpd
 # Environment (optional): BENCH_ACCURACY (1; 0 skips the accuracy-cost step, accuracy.sh,
@@ -273,8 +274,9 @@ if [[ $(wc -l < "$out/dpd_ratios.csv") -gt 1 ]]; then
   column -t -s, "$out/dpd_ratios.csv" 2>/dev/null || cat "$out/dpd_ratios.csv"
 fi
 
-# --- 4b. the chapter 6 step: the whole CtcSystem step at the quick profile's size --------
-# (validation/bench/ctc_step.cpp: wall and CPU time per step, medians of 3 x 10 steps)
+# --- 4b. the chapter 6 step: the whole CtcSystem step at the quick profile's size, and the
+# fluid alone with as many particles (validation/bench/ctc_step.cpp: wall and CPU time per
+# step, medians of 3 x 10 steps)
 echo "case,threads,particles,ms_per_step,cpu_ms_per_step,particle_steps_per_s" > "$out/ctc.csv"
 : > "$out/ctc.log"
 ctc=$bench/biofsi_bench_ctc_step
@@ -284,6 +286,23 @@ if [[ -x $ctc ]]; then
       || fail "biofsi_bench_ctc_step (threads $t)" ctc.log
   done
   column -t -s, "$out/ctc.csv" 2>/dev/null || cat "$out/ctc.csv"
+  # The whole step against the fluid alone with as many particles (target: <= 1.5), by wall
+  # and by CPU time (the steadier one on a shared machine).
+  echo "threads,full_ms,fluid_only_ms,ratio,cpu_ratio,target,meets_target" > "$out/ctc_ratios.csv"
+  awk -F, -v OFS=, '
+    NR > 1 { ms[$1 "," $2] = $4; cpu[$1 "," $2] = $5; threads[$2] = 1 }
+    END {
+      for (t in threads) {
+        f = ms["curved_f30_quick," t]; o = ms["fluid_only_same_n," t]
+        if (f == "" || o == "") continue
+        r = f / o
+        print t, f, o, sprintf("%.2f", r), sprintf("%.2f", cpu["curved_f30_quick," t] / cpu["fluid_only_same_n," t]),
+              1.5, (r <= 1.5 ? "yes" : "no")
+      }
+    }' "$out/ctc.csv" | sort -t, -k1,1n >> "$out/ctc_ratios.csv"
+  echo
+  echo "== chapter 6 step / fluid-only step of the same particle count; target <= 1.5"
+  column -t -s, "$out/ctc_ratios.csv" 2>/dev/null || cat "$out/ctc_ratios.csv"
 else
   note "biofsi_bench_ctc_step not built ($ctc): no chapter 6 step rows"
 fi
