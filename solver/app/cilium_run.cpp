@@ -13,6 +13,8 @@
 #include "app/disk_space.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
+#include "app/wall_time.hpp"
+#include "cilium/study_channels.hpp"
 #include "cilium/study_checkpoint.hpp"
 #include "cilium/study_loop.hpp"
 #include "core/stop_on_signal.hpp"
@@ -57,6 +59,19 @@ cilium::StudyControl::WarmStart warm_start_source(const std::filesystem::path& d
       dir / "checkpoint",
       cilium::checkpoint_kind(cilium::lattice_setup(from.physical, from.resolution), from.control.reference));
   return {from.resolution, dir / "checkpoint"};
+}
+
+// The coupled step of this case (both channels) timed now (app/wall_time.hpp): per period and
+// up to run.max_periods.
+void print_wall_time(const CiliumCase& c, const cilium::LatticeSetup& s) {
+  cilium::StudyChannels channels(c.physical, c.resolution, c.control.reference);
+  const double rate = measure_steps_per_second([&] {
+    channels.channel.step();
+    if (channels.reference) channels.reference->step();
+  });
+  fmt::print("wall time: per period {}; up to run.max_periods = {}: {}\n",
+             wall_time_estimate(s.period, rate, "steps", "the coupled step of this case"), c.control.max_periods,
+             duration_text(s.period * c.control.max_periods / rate));
 }
 
 int run_case(io::RunDirectory& run, const io::Scene& scene, const CiliumCase& c) {
@@ -107,6 +122,7 @@ int cilium_command(const CommandLine& cl) {
     fmt::print(
         "plan: cells_per_length={} cells={} steps_per_period={:.0f} max_periods={} cell_updates_per_period={:.6g}\n",
         c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
+    print_wall_time(c, s);
     return exit_code::done;
   }
   check_disk_space(scene, "run.max_periods", cl.resume ? *cl.resume : cl.results, cilium_output_bytes(c, s));

@@ -6,10 +6,13 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "app/commands.hpp"
 #include "app/ctc_checks.hpp"
 #include "app/ctc_scene.hpp"
+#include "app/wall_time.hpp"
+#include "ctc/fluid_alone.hpp"
 #include "dpd/units.hpp"
 
 namespace biofsi::app {
@@ -28,6 +31,20 @@ void print_warnings(const io::Scene& scene, const ctc::CtcParameters& p, const C
     fmt::print("warning: the flow reaches Mach {:.3g} (u / c_s above 1: the DPD fluid is compressible here, as in "
                "Table 6.1's own case, reproductions/chapter6/README.md)\n",
                e.transit_velocity / e.sound_speed);
+}
+
+// The fluid alone timed now (20 000 particles, enough to run threaded) times the measured cost
+// of the whole step over it (ctc/fluid_alone.hpp), for run.max_time (a transit may end earlier).
+void print_wall_time(const ctc::CtcParameters& p, const CtcEstimate& e) {
+  constexpr std::size_t probe = 20000;
+  dpd::Simulation fluid = ctc::fluid_alone(p, probe);
+  const double rate = double(fluid.particles().size()) * measure_steps_per_second([&] { fluid.step(); });
+  const double ratio = omp_get_max_threads() > 1 ? ctc::step_over_fluid_more_threads : ctc::step_over_fluid_one_thread;
+  const double steps = p.run.max_time / p.fluid.dt;
+  fmt::print("  wall time up to run.max_time ({:.3g} steps): {}, x {:g} for the cell, walls and membrane\n", steps,
+             wall_time_estimate(e.particles * steps * ratio, rate, "particle-steps",
+                                fmt::format("the fluid alone, {} particles", probe)),
+             ratio);
 }
 
 }  // namespace
@@ -91,6 +108,7 @@ int ctc_describe_command(const CommandLine& cl) {
   fmt::print("  k_on0 dt                           {:>12.4g}   (Monte Carlo probability per step, eq. 89)\n",
              p.bonds.k_on0 * p.fluid.dt);
   fmt::print("  particles {:.4g}, about {:.3g} bytes of the {:.3g} available\n", e.particles, e.bytes, e.memory);
+  print_wall_time(p, e);
   print_warnings(scene, p, e);
   return exit_code::done;
 }

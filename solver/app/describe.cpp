@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/case_checks.hpp"
+#include "app/wall_time.hpp"
 #include "core/format.hpp"
 #include "units/cost.hpp"
 #include "units/describe.hpp"
@@ -130,11 +131,25 @@ void add_numbers(Table& t, const io::Scene& scene, const FluidCase& c) {
         g(viscous_time) + " steps (run.steps = " + g(double(c.run.steps) / viscous_time) + " of them)");
 }
 
+// Cell updates per second of the scene's own kernel variant and boundaries, measured now on at
+// most 64^3 of its cells (the scene's box may not fit: describe only reads).
+std::string measured_wall_time(const FluidCase& c, double cell_updates) {
+  flow::FluidSetup probe = c.setup;
+  auto& e = probe.extent;
+  e.nx = std::min(e.nx, 64), e.ny = std::min(e.ny, 64), e.nz = std::min(e.nz, 64);
+  flow::Fluid fluid(probe);
+  fluid.initialize_uniform(1.0, {0.0, 0.0, 0.0});
+  const double rate = double(e.cells()) * measure_steps_per_second([&] { fluid.step(); });
+  return wall_time_estimate(cell_updates, rate, "cell updates",
+                            fmt::format("this kernel on {} x {} x {} cells", e.nx, e.ny, e.nz));
+}
+
 void add_cost(Table& t, const FluidCase& c) {
   const auto& e = c.setup.extent;
   const auto cost = units::estimate_cost({e.nx, e.ny, e.nz}, double(c.run.steps), c.bytes_per_cell);
   t.add("steps", std::to_string(c.run.steps));
   t.add("cell updates", core::short_number(cost.cell_updates));
+  t.add("wall time", measured_wall_time(c, cost.cell_updates));
   t.add("memory", core::short_number(cost.bytes) + " bytes (" + g(c.bytes_per_cell) +
                       " bytes/cell: 19 doubles with ghost layers + 5 output doubles; " +
                       core::short_number(units::physical_memory_bytes()) + " bytes here)");

@@ -403,7 +403,8 @@ group_describe() {
   mkdir -p "$here"
   if (cd "$here" && "$biofsi" describe "$scenes/good_channel.ini" --set fluid.tau=0.8 >"$work/out" 2>"$work/err"); then
     local ok=1 want
-    for want in "tau = 0.8  # --set" "max_speed = 0.3  # default" "Re = u0 D / nu" "Ma = u0 / c_s" "cell updates" "memory"; do
+    for want in "tau = 0.8  # --set" "max_speed = 0.3  # default" "Re = u0 D / nu" "Ma = u0 / c_s" "cell updates" "memory" \
+                "cell updates/s measured now: this kernel on 2 x 2 x 8 cells"; do
       grep -qF -- "$want" "$work/out" || { ok=0; fail "describe: output lacks '$want'"; }
     done
     # u0 = F D^2 / (8 nu) with nu = 0.1: 8e-4.
@@ -416,10 +417,13 @@ group_describe() {
   # describe takes every scene kind: a cilium scene gets its plan, a ctc scene ctc-describe,
   # each writing nothing.
   if (cd "$here" && "$biofsi" describe "$scenes/cilium/smoke.ini" >"$work/out" 2>"$work/err") &&
-     grep -q "^plan: cells_per_length=5 " "$work/out" && [[ -z $(ls -A "$here") ]]; then pass "describe: a cilium scene"
+     grep -q "^plan: cells_per_length=5 " "$work/out" && grep -q "^wall time: per period about .* steps/s measured now" "$work/out" \
+     && [[ -z $(ls -A "$here") ]]; then pass "describe: a cilium scene, with its measured wall time"
   else fail "describe cilium: $(cat "$work/out" "$work/err" | head -c 300)"; fi
   if (cd "$here" && "$biofsi" describe "$scenes/ctc/small.ini" >"$work/out" 2>"$work/err") &&
-     grep -q "force density f .* 128400 N/m^3" "$work/out" && [[ -z $(ls -A "$here") ]]; then pass "describe: a ctc scene"
+     grep -q "force density f .* 128400 N/m^3" "$work/out" \
+     && grep -q "wall time up to run.max_time .* particle-steps/s measured now" "$work/out" \
+     && [[ -z $(ls -A "$here") ]]; then pass "describe: a ctc scene, with its measured wall time"
   else fail "describe ctc: $(cat "$work/out" "$work/err" | head -c 300)"; fi
   if "$biofsi" keys >"$work/out" 2>"$work/err" && grep -q "^boundary.zmax.convective_velocity  *real" "$work/out" &&
     grep -q "^fluid.tau  *real  *1  *dt  *(0.5, inf)" "$work/out"; then

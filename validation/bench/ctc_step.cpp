@@ -18,9 +18,8 @@
 
 #include <omp.h>
 
+#include "ctc/fluid_alone.hpp"
 #include "ctc/system.hpp"
-#include "dpd/initial_state.hpp"
-#include "dpd/simulation.hpp"
 
 namespace {
 
@@ -57,21 +56,6 @@ void time_case(const char* name, double particles, long steps, long reps, Step s
   std::fflush(stdout);
 }
 
-// The fluid alone with the system's particle count: a periodic cube at the same density, with
-// the same pair coefficients and dt, no walls, cell or body force, from a random start
-// (neighbour counts within r_c are those of the vessel's fluid; 20 steps take off the
-// start's overlaps).
-biofsi::dpd::Simulation fluid_only(const biofsi::ctc::CtcParameters& p, std::size_t particles) {
-  biofsi::dpd::Parameters f;
-  f.kBT = p.fluid.kBT, f.dt = p.fluid.dt;
-  f.pairs = biofsi::dpd::InteractionTable(1, p.fluid.repulsion, p.fluid.friction);
-  const double side = std::cbrt(double(particles) / p.fluid.number_density);
-  const biofsi::dpd::Box box(Eigen::Vector3d::Constant(side));
-  biofsi::dpd::Simulation sim(box, f, biofsi::dpd::random_fluid(box, p.fluid.number_density, f.kBT, f.mass, 5));
-  sim.run(20);
-  return sim;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,7 +70,7 @@ int main(int argc, char** argv) {
     n = system.particle_count();
     time_case("curved_f30_quick", double(n), steps, reps, [&] { system.step(); });
   }
-  biofsi::dpd::Simulation fluid = fluid_only(p, n);
+  biofsi::dpd::Simulation fluid = biofsi::ctc::fluid_alone(p, n);
   time_case("fluid_only_same_n", double(fluid.particles().size()), steps, reps, [&] { fluid.step(); });
   return 0;
 }
