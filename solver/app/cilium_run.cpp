@@ -11,15 +11,19 @@
 #include "app/cilium_scene.hpp"
 #include "app/commands.hpp"
 #include "app/disk_space.hpp"
+#include "app/fluid_case.hpp"
 #include "app/run_folder.hpp"
 #include "app/study_run.hpp"
 #include "app/wall_time.hpp"
 #include "cilium/study_channels.hpp"
 #include "cilium/study_checkpoint.hpp"
 #include "cilium/study_loop.hpp"
+#include "core/format.hpp"
 #include "core/stop_on_signal.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_lock.hpp"
+#include "lattice/d3q19.hpp"
+#include "units/cost.hpp"
 
 namespace biofsi::app {
 
@@ -74,6 +78,41 @@ void print_wall_time(const CiliumCase& c, const cilium::LatticeSetup& s) {
              duration_text(s.period * c.control.max_periods / rate));
 }
 
+// The case's size and cost, the line every run starts with.
+double print_size(const CiliumCase& c, const cilium::LatticeSetup& s) {
+  // Both channels' cells (the reference: one nz-cell column) times the steps of a period.
+  const double per_period = double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period;
+  fmt::print("biofsi cilium: {} x {} x {} cells, tau {:.3g}, dx {:.3g} m, dt {:.3g} s, {:.0f} steps per period,"
+             " h = {:.2f} cells; cost up to {:.3g} cell updates ({} periods)\n",
+             s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
+             per_period * c.control.max_periods, c.control.max_periods);
+  std::fflush(stdout);
+  return per_period;
+}
+
+// `--plan` and `describe`: the size, the dimensionless numbers and memory, the wall time of
+// the coupled step timed now, and what the pre-flight would refuse as a warning (exit 0).
+int print_plan(const io::Scene& scene, const CiliumCase& c, const cilium::LatticeSetup& s) {
+  const double per_period = print_size(c, s);
+  // one line for scripts (reproductions/sweep.sh sums it over a sweep)
+  fmt::print(
+      "plan: cells_per_length={} cells={} steps_per_period={:.0f} max_periods={} cell_updates_per_period={:.6g}\n",
+      c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
+  const double bytes = fluid_memory_bytes(s.extent) * (1.0 + 1.0 / (double(s.extent.nx) * s.extent.ny));
+  fmt::print("Re_peak {:.4g}, Wo {:.4g}, Mach u0/c_s {:.3g} (u0 = {:.3g} lattice), memory about {} bytes of the {} "
+             "available\n",
+             c.physical.reynolds_peak, c.physical.womersley, lattice::mach_number(s.peak_velocity), s.peak_velocity,
+             core::short_number(bytes), core::short_number(units::available_memory_bytes()));
+  try {
+    check_cilium_run(scene, c, s);
+  } catch (const io::SceneError& e) {
+    fmt::print("warning: biofsi cilium refuses this scene: {}\n", e.what());
+    return exit_code::done;  // not timed: the case may not fit or not be stable
+  }
+  print_wall_time(c, s);
+  return exit_code::done;
+}
+
 int run_case(io::RunDirectory& run, const io::Scene& scene, const CiliumCase& c) {
   return run_study_and_close(run, scene, [&] {
     const auto r = cilium::run_study(c.physical, c.resolution, c.control, run.root());
@@ -110,21 +149,9 @@ int cilium_command(const CommandLine& cl) {
   c.control.resume = cl.resume.has_value();
   if (cl.from) c.control.warm_start = warm_start_source(*cl.from, scene);
   const auto s = cilium::lattice_setup(c.physical, c.resolution);
+  if (cl.plan) return print_plan(scene, c, s);
   check_cilium_run(scene, c, s);
-  // Both channels' cells (the reference: one nz-cell column) times the steps of a period.
-  const double per_period = double(s.extent.cells() + (c.control.reference ? s.extent.nz : 0)) * s.period;
-  fmt::print("biofsi cilium: {} x {} x {} cells, tau {:.3g}, dx {:.3g} m, dt {:.3g} s, {:.0f} steps per period,"
-             " h = {:.2f} cells; cost up to {:.3g} cell updates ({} periods)\n",
-             s.extent.nx, s.extent.ny, s.extent.nz, c.resolution.tau, s.units.dx(), s.units.dt(), s.period, s.h,
-             per_period * c.control.max_periods, c.control.max_periods);
-  std::fflush(stdout);
-  if (cl.plan) {  // one line for scripts (reproductions/sweep.sh sums it over a sweep)
-    fmt::print(
-        "plan: cells_per_length={} cells={} steps_per_period={:.0f} max_periods={} cell_updates_per_period={:.6g}\n",
-        c.resolution.cells_per_length, s.extent.cells(), s.period, c.control.max_periods, per_period);
-    print_wall_time(c, s);
-    return exit_code::done;
-  }
+  print_size(c, s);
   check_disk_space(scene, "run.max_periods", cl.resume ? *cl.resume : cl.results, cilium_output_bytes(c, s));
   core::stop_point("setup, before the run folder was touched");
   if (cl.resume) return resume_case(*cl.resume, scene, c, s);

@@ -420,6 +420,12 @@ group_describe() {
      grep -q "^plan: cells_per_length=5 " "$work/out" && grep -q "^wall time: per period about .* steps/s measured now" "$work/out" \
      && [[ -z $(ls -A "$here") ]]; then pass "describe: a cilium scene, with its measured wall time"
   else fail "describe cilium: $(cat "$work/out" "$work/err" | head -c 300)"; fi
+  # What the cilium pre-flight refuses, describe prints as a warning, with the numbers (exit 0).
+  if (cd "$here" && "$biofsi" describe "$scenes/cilium/smoke.ini" --set flow.reynolds_peak=20 >"$work/out" 2>"$work/err") &&
+     grep -q "^Re_peak 20, Wo .*, Mach u0/c_s .*, memory about" "$work/out" &&
+     grep -q "^warning: biofsi cilium refuses this scene: .*key 'flow.reynolds_peak' = '20'" "$work/out" &&
+     [[ -z $(ls -A "$here") ]]; then pass "describe: a cilium scene the pre-flight refuses, as a warning"
+  else fail "describe refused cilium: $(cat "$work/out" "$work/err" | head -c 400)"; fi
   if (cd "$here" && "$biofsi" describe "$scenes/ctc/small.ini" >"$work/out" 2>"$work/err") &&
      grep -q "force density f .* 128400 N/m^3" "$work/out" \
      && grep -q "wall time up to run.max_time .* particle-steps/s measured now" "$work/out" \
