@@ -21,6 +21,7 @@
 #include "core/stop_on_signal.hpp"
 #include "ctc/transit.hpp"
 #include "ctc/transit_checkpoint.hpp"
+#include "io/checkpoint_file.hpp"
 #include "io/run_directory.hpp"
 #include "io/run_lock.hpp"
 
@@ -81,6 +82,8 @@ int resume(const CommandLine& cl) {
       return exit_code::done;
     }
     start = ctc::resume_start(p, *cl.resume, case_fingerprint(scene));
+  } catch (const io::CheckpointError&) {
+    throw;  // names the file and the fault itself (exit 2, as for a cilium checkpoint)
   } catch (const std::runtime_error& e) {
     throw UsageError(where + e.what());
   }
