@@ -72,24 +72,34 @@ MembraneSweep::Path MembraneSweep::resolve(const Vec3& p0, const Vec3& p1, int s
     if (hit.triangle < 0) break;
     const auto& tri = triangles_[hit.triangle];
     const Vec3& w = hit.contact.weights;
-    if (path.contacts == max_contacts) {  // ride with the triangle to the end of the step
-      q1 = contact_offset * unit_normal(hit.triangle, 1.0, side);
-      for (int c = 0; c < 3; ++c) q1 += w[c] * end_.col(tri[c]);
+    Vec3 u = Vec3::Zero();  // the membrane's velocity at the contact, of the linear motion
+    path.riding_position = contact_offset * unit_normal(hit.triangle, 1.0, side);
+    for (int c = 0; c < 3; ++c) {
+      u += w[c] * (end_.col(tri[c]) - start_.col(tri[c])) / dt_;
+      path.riding_position += w[c] * end_.col(tri[c]);
+    }
+    path.membrane_velocity = u;
+    if (path.contacts == max_contacts) {
       path.pinned = true;
-      break;
+      path.ride();
+      return path;
     }
     ++path.contacts;
     const double tc = t0 + hit.contact.tau * (1.0 - t0);
-    Vec3 u = Vec3::Zero();  // the membrane's velocity at the contact, of the linear motion
-    for (int c = 0; c < 3; ++c) u += w[c] * (end_.col(tri[c]) - start_.col(tri[c])) / dt_;
     const Vec3 s = (q1 - q0) / ((1.0 - t0) * dt_);  // the particle's velocity along this piece
     const Vec3 at = q0 + hit.contact.tau * (q1 - q0) + contact_offset * unit_normal(hit.triangle, tc, side);
-    path.reverse = !path.reverse;  // v -> 2u - v, composed with the earlier bounces
+    path.factor = -path.factor;  // v -> 2u - v, composed with the earlier bounces
     path.shift = 2.0 * u - path.shift;
     q0 = at, q1 = at + (1.0 - tc) * dt_ * (2.0 * u - s), t0 = tc;
   }
   path.position = q1;
   return path;
+}
+
+void MembraneSweep::Path::ride() {
+  position = riding_position;
+  factor = 0.0;
+  shift = membrane_velocity;
 }
 
 }  // namespace biofsi::ctc

@@ -20,6 +20,13 @@
 // sharply than a right angle, as its bending energy keeps it (at a ridge one side's
 // half-space is enough, at a valley the contact point is already on the neighbour's side).
 // Left open: two sheets of the membrane closer than contact_offset (a self-contact).
+//
+// A particle that would bounce more than max_contacts times in one step rides with the last
+// triangle instead (Path::pinned): it ends the step on the membrane, at the membrane's
+// velocity. Bounces composed without end between two surfaces that move relative to each
+// other add twice their relative velocity at every round trip (Fermi acceleration); the ride
+// bounds the particle's speed by the membrane's. CtcSystem applies the same ride to a
+// particle squeezed between the membrane and the vessel wall (ctc/system.hpp).
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,10 +57,18 @@ public:
   struct Path {
     int contacts = 0;          // 0: the path is clear, nothing changes
     Eigen::Vector3d position;  // end of the step
-    // The new velocity is (reverse ? -v : v) + shift: one bounce-back is v -> 2u - v.
+    // The new velocity is factor v + shift: one bounce-back is v -> 2u - v (factor -1,
+    // shift 2u), riding with the membrane v -> u (factor 0, shift u).
     Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-    bool reverse = false;
-    bool pinned = false;  // max_contacts reached: carried with the last triangle
+    double factor = 1.0;
+    bool pinned = false;  // max_contacts reached: riding with the last triangle
+    // The last contact's point of the membrane carried to the end of the step
+    // (contact_offset off it, on the particle's side) and the membrane's velocity there.
+    Eigen::Vector3d riding_position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d membrane_velocity = Eigen::Vector3d::Zero();
+    // Replaces the bounce by the ride: the particle at riding_position, moving at
+    // membrane_velocity.
+    void ride();
   };
   Path resolve(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, int side) const;
 

@@ -186,8 +186,8 @@ void CtcSystem::bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Si
   sweep_.update(start, end, sim_->parameters().dt);
   const Vec3 c = start.rowwise().mean();
   const long n = static_cast<long>(p.size());
-  long contacts = 0, pinned = 0;
-#pragma omp parallel reduction(+ : contacts, pinned)
+  long contacts = 0, pinned = 0, squeezed = 0;
+#pragma omp parallel reduction(+ : contacts, pinned, squeezed)
   {
     std::vector<dpd::Simulation::Bounce> mine;
 #pragma omp for schedule(static) nowait
@@ -197,16 +197,23 @@ void CtcSystem::bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Si
       const Vec3 r0 = c + box.minimum_image(sim_->step_start_position(i) - c);
       const Vec3 r1 = r0 + box.minimum_image(p.position(i) - sim_->step_start_position(i));
       if (!sweep_.may_touch(r0, r1)) continue;
-      const MembraneSweep::Path path = sweep_.resolve(r0, r1, type == plasma ? 1 : -1);
+      MembraneSweep::Path path = sweep_.resolve(r0, r1, type == plasma ? 1 : -1);
       if (path.contacts == 0) continue;
       contacts += path.contacts, pinned += path.pinned;
-      mine.push_back({static_cast<std::size_t>(i), path.position, path.shift, path.reverse});
+      if (!path.pinned && squeezed_against_wall(path, p.velocity(i))) path.ride(), ++squeezed;
+      mine.push_back({static_cast<std::size_t>(i), path.position, path.shift, path.factor});
     }
 #pragma omp critical
     out.insert(out.end(), mine.begin(), mine.end());
   }
-  contacts_ += contacts, pinned_ += pinned;
+  contacts_ += contacts, pinned_ += pinned, squeezed_ += squeezed;
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
+}
+
+bool CtcSystem::squeezed_against_wall(const MembraneSweep::Path& path, const Vec3& velocity) const {
+  const double gap = -wall_->signed_distance(path.position);
+  const double reach = (path.factor * velocity + path.shift).norm() * sim_->parameters().dt;
+  return gap < reach;
 }
 
 void CtcSystem::launch_cell(const Vec3& v) {

@@ -43,10 +43,13 @@ public:
   // Adds v to the velocity of the cell: its vertices and its cytoplasm (an impact set up
   // at a given speed, as the stress tests do).
   void launch_cell(const Vec3& v);
-  // Membrane contacts of fluid particles so far (each a bounce-back), and those of them
-  // that hit max_contacts in one step and rode with the membrane instead (should be 0).
+  // Membrane contacts of fluid particles so far (each a bounce-back), those of them that hit
+  // max_contacts in one step and rode with the membrane instead (should be 0), and the
+  // steps in which a particle squeezed between the membrane and the wall rode with the
+  // membrane (see bounce_off_membrane).
   long membrane_contacts() const { return contacts_; }
   long pinned_particles() const { return pinned_; }
+  long squeezed_particles() const { return squeezed_; }
   // Plasma particles inside the membrane plus cytoplasm particles outside it, by the exact
   // ray parity of MembraneSurface::inside (0 by construction of MembraneSweep).
   int leaks() const { return static_cast<int>(leaked_particles().size()); }
@@ -105,6 +108,14 @@ private:
   double cell_force_frequency(const Eigen::Matrix3Xd& wrapped) const;
   Eigen::Matrix3Xd unwrapped(const Eigen::Matrix3Xd& wrapped) const;
   void bounce_off_membrane(const dpd::Particles& p, std::vector<dpd::Simulation::Bounce>& out);
+  // A particle whose bounce off the membrane leaves it closer to the vessel wall than it
+  // then moves in one step (gap < |v'| dt) is squeezed in a membrane-wall gap that the step
+  // does not resolve. Bounced back by both surfaces at every step, it would gain twice
+  // their relative velocity per step (the membrane sliding along the no-slip wall): found
+  // as the speed watchdog's stop at the f = 45 transit's first wall impact, at dt and dt/4
+  // alike. It rides with the membrane instead (MembraneSweep::Path::ride): the no-slip
+  // condition of the membrane, without the pumping.
+  bool squeezed_against_wall(const MembraneSweep::Path& path, const Vec3& velocity) const;
 
   CtcParameters p_;
   Vec3 origin_;  // O in box coordinates
@@ -115,7 +126,7 @@ private:
   std::vector<int> receptors_;
   MembraneSurface surface_;
   MembraneSweep sweep_;
-  long contacts_ = 0, pinned_ = 0;
+  long contacts_ = 0, pinned_ = 0, squeezed_ = 0;
   std::unique_ptr<adhesion::AdhesionModel> bonds_;
   adhesion::StepEvents events_;
   Vec3 release_centre_;  // thesis frame

@@ -45,8 +45,11 @@ struct TransitSummary {
   double max_height = 0;        // max centre height z above O
   double max_axis_offset = 0;   // max distance of the centre from the centreline
   double max_contact_area = 0;  // max membrane area within d_on of the wall
-  double seconds = 0;           // wall time (of this invocation, when resumed)
-  double mean_substeps = 0;     // membrane sub-steps per DPD step (adaptive: CellParameters)
+  // Fluid particles' membrane bounces, rides after max_contacts, rides when squeezed
+  // against the wall (CtcSystem::membrane_contacts and the two after it).
+  long membrane_contacts = 0, pinned = 0, squeezed = 0;
+  double seconds = 0;        // wall time (of this invocation, when resumed)
+  double mean_substeps = 0;  // membrane sub-steps per DPD step (adaptive: CellParameters)
   int max_substeps = 0;
   long steps = 0;
   std::size_t particles = 0;

@@ -91,6 +91,9 @@ void TransitSampler::summarise(TransitSummary& out) const {
   out.max_height = max_height_;
   out.max_axis_offset = max_axis_offset_;
   out.max_contact_area = max_contact_area_;
+  out.membrane_contacts = system_.membrane_contacts();
+  out.pinned = system_.pinned_particles();
+  out.squeezed = system_.squeezed_particles();
 }
 
 }  // namespace biofsi::ctc

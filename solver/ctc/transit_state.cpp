@@ -12,7 +12,7 @@
 namespace biofsi::ctc {
 namespace {
 
-constexpr std::uint64_t system_magic = 0x31'53'54'41'54'53'43'54ULL;   // "TCSTATS1"
+constexpr std::uint64_t system_magic = 0x32'53'54'41'54'53'43'54ULL;   // "TCSTATS2"
 constexpr std::uint64_t sampler_magic = 0x31'4D'41'53'43'54'43'54ULL;  // "TCTCSAM1"
 
 [[noreturn]] void corrupt(const std::string& what) { throw std::runtime_error("ctc state: " + what); }
@@ -106,6 +106,7 @@ void save_state(std::ostream& out, const CtcSystem& s) {
   put_binary(out, d.largest_move2), put_binary(out, d.step), put_binary(out, d.builds);
   put_binary(out, d.last_substeps), put_binary(out, d.most_substeps), put_binary(out, d.fast_forces_current);
   put_vec3(out, s.anchor_), put_binary(out, s.contacts_), put_binary(out, s.pinned_);
+  put_binary(out, s.squeezed_);
   std::vector<adhesion::Bond> bonds;
   if (s.bonds_) bonds = s.bonds_->bonds();
   put_vector(out, bonds);
@@ -126,6 +127,7 @@ void load_state(std::istream& in, CtcSystem& s) {
   d.last_substeps = get_binary<int>(in), d.most_substeps = get_binary<int>(in),
   d.fast_forces_current = get_binary<bool>(in);
   s.anchor_ = get_vec3(in), s.contacts_ = get_binary<long>(in), s.pinned_ = get_binary<long>(in);
+  s.squeezed_ = get_binary<long>(in);
   const std::vector<adhesion::Bond> bonds = get_vector<adhesion::Bond>(in);
   if (!bonds.empty() && !s.bonds_) corrupt("bonds saved from a run with adhesion");
   for (const adhesion::Bond& b : bonds) s.bonds_->form_bond(b.receptor, b.ligand, b.formed_step);

@@ -258,12 +258,11 @@ void Simulation::apply_bounces() {
   const bool track = std::isfinite(largest_move2_);
   for (const Bounce& b : bounces_) {
     const std::size_t i = b.index;
-    const double sign = b.reverse ? -1.0 : 1.0;
     p_.set_position(i, box_.wrap(b.position));
-    p_.set_velocity(i, sign * p_.velocity(i) + b.shift);
-    wx_[i] = sign * wx_[i] + b.shift.x();
-    wy_[i] = sign * wy_[i] + b.shift.y();
-    wz_[i] = sign * wz_[i] + b.shift.z();
+    p_.set_velocity(i, b.factor * p_.velocity(i) + b.shift);
+    wx_[i] = b.factor * wx_[i] + b.shift.x();
+    wy_[i] = b.factor * wy_[i] + b.shift.y();
+    wz_[i] = b.factor * wz_[i] + b.shift.z();
     if (track)
       largest_move2_ =
           std::max(largest_move2_, box_.minimum_image(p_.position(i) - Vec3(x0_[i], y0_[i], z0_[i])).squaredNorm());

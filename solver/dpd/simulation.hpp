@@ -74,13 +74,14 @@ public:
   // A moving impermeable surface (a cell membrane between plasma and cytoplasm): called
   // after every position update, before the forces, it lists the particles whose paths over
   // the step (from step_start_position to the present position) met it, with their new
-  // positions and velocities v -> (reverse ? -v : v) + shift (the same for the predicted
-  // velocity): one bounce-back relative to a surface moving at u is reverse, shift = 2 u.
+  // positions and velocities v -> factor v + shift (the same for the predicted velocity):
+  // one bounce-back relative to a surface moving at u is factor -1, shift 2 u; riding with
+  // the surface is factor 0, shift u.
   struct Bounce {
     std::size_t index;
     Vec3 position;
     Vec3 shift;
-    bool reverse = true;
+    double factor = -1.0;
   };
   using BounceHook = std::function<void(const Particles&, std::vector<Bounce>&)>;
   void set_moving_boundary(BounceHook hook) { bounce_hook_ = std::move(hook); }

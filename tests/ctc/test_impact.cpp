@@ -66,6 +66,51 @@ void throw_at_the_wall(double dt) {
 
 }  // namespace
 
+namespace {
+
+// The fastest fluid particle's and the fastest membrane vertex's speed now.
+struct Fastest {
+  double fluid = 0, membrane = 0;
+};
+Fastest fastest_now(const CtcSystem& system) {
+  const biofsi::dpd::Particles& p = system.fluid().particles();
+  Fastest f;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.frozen[i]) continue;
+    double& largest = p.type[i] == vertex ? f.membrane : f.fluid;
+    largest = std::max(largest, p.velocity(i).norm());
+  }
+  return f;
+}
+
+}  // namespace
+
+// The same impact with the cell also sliding along the wall (the bend-3 event's cell came in
+// obliquely and slid on). A plasma particle caught between the sliding membrane and the
+// no-slip wall, bounced back by both at every step, gains twice their relative velocity per
+// step: without the squeezed ride (CtcSystem::squeezed_against_wall) the fastest one here
+// reaches 5.1 r_c per step (speed 5080, 53 times the fastest vertex), ten times the
+// watchdog's bound. With it the fastest is 3.1 times the fastest vertex: a ride (u), a wall
+// reversal (-u) and one bounce (2u + u) give 3u; the bound 4u leaves room for the DPD force
+// kicks and for vertex speeds sampled only at step ends.
+TEST(CtcImpact, SlidingImpactPumpsNoParticle) {
+  const double dt = 1e-3, slide = 40.0;
+  CtcSystem system(impact_case(dt));
+  system.launch_cell(Vec3(0.0, slide, -impact_speed));
+  Fastest largest;
+  for (long n = 0, steps = std::lround(0.12 / dt); n < steps; ++n) {
+    system.step();
+    ASSERT_EQ(system.leaks(), 0) << "step " << n + 1;
+    const Fastest now = fastest_now(system);
+    largest.fluid = std::max(largest.fluid, now.fluid), largest.membrane = std::max(largest.membrane, now.membrane);
+  }
+  std::printf("fastest fluid particle %.4g (%.3g r_c per step), fastest vertex %.4g, %ld squeezed rides\n",
+              largest.fluid, largest.fluid * dt, largest.membrane, system.squeezed_particles());
+  EXPECT_GT(system.squeezed_particles(), 0);  // particles were caught between the membrane and the wall
+  EXPECT_LT(largest.fluid, 4.0 * largest.membrane);
+  EXPECT_LT(largest.fluid * dt, 0.5);  // the transit watchdog's bound (ctc/transit_watchdog.hpp)
+}
+
 TEST(CtcImpact, HardestImpactLeaksNothingAtDt) { throw_at_the_wall(1e-3); }
 TEST(CtcImpact, HardestImpactLeaksNothingAtTwiceDt) { throw_at_the_wall(2e-3); }
 

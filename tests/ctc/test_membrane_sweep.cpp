@@ -69,7 +69,7 @@ TEST(MembraneSweep, FastParticleThroughAMovingFaceEdgeAndVertexBouncesBack) {
     ASSERT_EQ(path.contacts, 1);
     EXPECT_FALSE(path.pinned);
     EXPECT_FALSE(after.inside(path.position));
-    EXPECT_TRUE(path.reverse);
+    EXPECT_EQ(path.factor, -1.0);
     EXPECT_NEAR((path.shift - 2.0 * V).norm(), 0.0, 1e-9);  // u = V: a translation
     // The plane through the aim point (on the top face, or its edge or vertex) moves at V . n.
     const double tau = 0.2 / (1.5 + V.dot(n) * dt);
