@@ -7,9 +7,12 @@
 #   PROFILE  smoke | quick | thesis: the resolution and run control of every case
 #   OUT      results folder: OUT/<name>/ holds each case's run (summary.csv, series.csv, ...)
 # ONLY=name1,name2 restricts the sweep to those cases. Cases run in parallel (JOBS, default: the number of cores, one OpenMP thread
-# each); a case whose summary.csv exists is skipped, so a rerun continues a
-# sweep; a failed case is reported, its folder moved to OUT/failed/, and the
-# others go on. Besides running, it writes OUT/commands.txt (one command per
+# each); a case whose summary.csv exists is skipped, and a case stopped part way
+# (a signal, a stopped session: its run folder holds a checkpoint) is resumed from
+# its checkpoint (biofsi PROGRAM --resume), so a rerun continues a sweep. A
+# checkpoint the program refuses (another format) restarts the case from its
+# start. A failed case is reported, its folder moved to OUT/failed/, and the
+# others go on; an interrupted one (exit 4) keeps its folder for the next rerun. Besides running, it writes OUT/commands.txt (one command per
 # case, for GNU parallel: parallel < commands.txt) and OUT/slurm.sh (a Slurm
 # job array over the same lines) for users who outgrow one machine.
 set -uo pipefail
@@ -78,21 +81,46 @@ cat > "$out/slurm.sh" <<SLURM
 eval "\$(sed -n "\${SLURM_ARRAY_TASK_ID}p" "$out/commands.txt")"
 SLURM
 
-run_case() {  # name: runs its command line, then moves the run folder to OUT/<name>
-  local name=$1 line
+# Exit status of a case: 0 done, 2 refused, 3 unstable, 4 interrupted (a signal).
+resume_case() {  # name dir: continues the run in dir from its checkpoint; its exit status
+  local name=$1 dir=$2 rc=0
+  echo "sweep: $name resumes from $dir/checkpoint"
+  echo "sweep: resumed from $dir/checkpoint" >> "$out/$name.log"
+  OMP_NUM_THREADS=1 "$biofsi" "$program" --resume "$dir" >> "$out/$name.log" 2>&1 || rc=$?
+  return $rc
+}
+run_case() {  # name: runs its command line (or resumes it), then moves the run folder to OUT/<name>
+  local name=$1 line dir rc=0
   line=$(awk -v n="$name" '$NF == n' "$out/commands.txt" | head -1)  # the line ending in --run-id <name>
-  rm -rf "$out/$name.run"
-  if eval "$line" > "$out/$name.log" 2>&1; then
+  dir=$(compgen -G "$out/$name.run/*/$name" | head -1)
+  if [[ -n $dir && -n $(ls -A "$dir/checkpoint" 2>/dev/null) ]]; then
+    resume_case "$name" "$dir" || rc=$?
+    if [[ $rc -eq 2 ]]; then
+      echo "sweep: $name: its checkpoint was refused ($(tail -1 "$out/$name.log")); restarting it"
+      rc=-1
+    fi
+  else
+    rc=-1
+  fi
+  if [[ $rc -eq -1 ]]; then
+    rm -rf "$out/$name.run"
+    rc=0
+    eval "$line" > "$out/$name.log" 2>&1 || rc=$?
+  fi
+  if [[ $rc -eq 0 ]]; then
     rm -rf "$out/$name" && mv "$out/$name.run/"*/"$name" "$out/$name" && rm -rf "$out/$name.run"
     echo "sweep: $name finished: $(tail -1 "$out/$name.log")"
+  elif [[ $rc -eq 4 ]]; then
+    echo "sweep: $name interrupted (kept in $out/$name.run; rerun the sweep to resume it): $(tail -1 "$out/$name.log")"
+    return 1
   else
     mkdir -p "$out/failed" && rm -rf "$out/failed/$name" && mv "$out/$name.run" "$out/failed/$name" 2>/dev/null
     echo "sweep: $name FAILED (see $out/$name.log): $(tail -1 "$out/$name.log")"
     return 1
   fi
 }
-export -f run_case
-export out
+export -f run_case resume_case
+export out biofsi program
 
 # What the pending cilium cases cost, before they start: each case's cell updates per period
 # (biofsi cilium --plan) at the one-thread rate make bench measured for the coupled step at

@@ -2,7 +2,7 @@
 # CTest test per group so a failure names what broke. Registered from
 # tests/CMakeLists.txt with add_subdirectory(app).
 if(TARGET biofsi)
-  foreach(group bad good unstable forcing describe cilium ctc ctc_resume lifecycle)
+  foreach(group bad good unstable forcing describe cilium ctc ctc_resume lifecycle sweep)
     add_test(NAME app.${group}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes.sh $<TARGET_FILE:biofsi>
                      ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${group})

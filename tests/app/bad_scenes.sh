@@ -29,7 +29,7 @@ shift 2
 biofsi=$(realpath "$biofsi")
 scenes=$(realpath "$scenes")
 groups=("$@")
-[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc ctc_resume lifecycle)
+[[ ${#groups[@]} -gt 0 ]] || groups=(bad good unstable forcing describe cilium ctc ctc_resume lifecycle sweep)
 source "$(dirname "${BASH_SOURCE[0]}")/lifecycle.sh"
 
 work=$(mktemp -d)

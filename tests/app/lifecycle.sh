@@ -227,3 +227,44 @@ group_lifecycle() {
   lifecycle_disk_full
   lifecycle_no_space
 }
+
+# The sweep runner (reproductions/sweep.sh) continues a stopped sweep: a case killed with the
+# whole sweep (as a stopped machine does) after its first checkpoint is resumed from that
+# checkpoint on the rerun, and ends with the tables of an uninterrupted sweep bit for bit; a
+# checkpoint the program refuses (here flipped) restarts the case, with the same result.
+group_sweep() {
+  local sweep dir="$work/sweep" i
+  sweep="$(dirname "${BASH_SOURCE[0]}")/../../reproductions/sweep.sh"
+  mkdir -p "$dir"
+  cp "$scenes/ctc/small.ini" "$dir/small.ini"
+  echo 'small|small.ini|--set run.max_time=0.15 --set run.checkpoint_every=20' >"$dir/cases.txt"
+  cat >"$dir/sweep.conf" <<'CONF'
+program=ctc
+profile_settings() { [[ $1 == quick ]] && echo "--set run.sample_interval=0.01"; }
+profile_seeds() { echo 1; }
+CONF
+  JOBS=1 bash "$sweep" "$biofsi" "$dir/cases.txt" quick "$dir/straight" >"$work/out" 2>&1 \
+    || { fail "sweep: the uninterrupted sweep failed ($(tail -c 300 "$work/out"))"; return; }
+  local stopped="$dir/stopped" run="$dir/stopped/small_s1.run/small/small_s1"
+  for attempt in killed refused; do
+    rm -rf "$stopped"
+    setsid bash "$sweep" "$biofsi" "$dir/cases.txt" quick "$stopped" >"$work/out" 2>&1 &
+    local pid=$!
+    for ((i = 0; i < 600; ++i)); do
+      [[ -e $run/checkpoint/ctc_state.bin && $(wc -l <"$run/series.csv" 2>/dev/null || echo 0) -ge 5 ]] && break
+      sleep 0.05
+    done
+    kill -KILL -- "-$pid"
+    { wait "$pid"; } 2>/dev/null
+    [[ -e $run/checkpoint/ctc_state.bin ]] || { fail "sweep ($attempt): no checkpoint before the kill"; return; }
+    local expected="resumes from"
+    if [[ $attempt == refused ]]; then
+      flip_bit "$run/checkpoint/ctc_state.bin" 100
+      expected="its checkpoint was refused"
+    fi
+    JOBS=1 bash "$sweep" "$biofsi" "$dir/cases.txt" quick "$stopped" >"$work/out" 2>&1 \
+      || { fail "sweep ($attempt): the rerun failed ($(tail -c 300 "$work/out"))"; continue; }
+    grep -q "$expected" "$work/out" || { fail "sweep ($attempt): the rerun did not say '$expected'"; continue; }
+    same_ctc_outputs "sweep rerun after a $attempt checkpoint" "$dir/straight/small_s1" "$stopped/small_s1"
+  done
+}
