@@ -9,7 +9,7 @@ CASES    := $(notdir $(patsubst %/check.cpp,%,$(wildcard validation/*/check.cpp)
 
 .PHONY: deps build debug test validate bench bench-accuracy stress demo figures clean \
         reproduce-chapter3 reproduce-chapter4 reproduce-chapter5 reproduce-chapter6 \
-        reproduce-chapter6-contact archive-chapter6 reproduce-chapter4-resolution archive-chapter4-resolution \
+        reproduce-chapter6-contact reproduce-chapter6-attribution archive-chapter6 reproduce-chapter4-resolution archive-chapter4-resolution \
         figures-chapter4 figures-chapter5 figures-chapter6
 
 deps:
@@ -80,6 +80,10 @@ archive-chapter4-resolution:
 # The cell-wall contact model's effect on the bonds (reproductions/chapter6/contact).
 reproduce-chapter6-contact: build
 	bash reproductions/reproduce_sweep.sh 6 $(BUILD) $(PROFILE) contact
+
+# Which input moves each differing chapter 6 row (reproductions/chapter6/attribution).
+reproduce-chapter6-attribution: build
+	bash reproductions/reproduce_sweep.sh 6 $(BUILD) $(PROFILE) attribution
 
 # Copy the ended chapter 6 runs' tables into reproductions/chapter6/runs/$(PROFILE) (committed:
 # the report of a fresh clone keeps them; paper-figures/archive_ctc_runs.py).
