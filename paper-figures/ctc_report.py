@@ -132,11 +132,21 @@ def table_section(rows):
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         agreement = f"**{r.agreement}**" if r.agreement == DIFFERS else r.agreement
-        parts.append(f"| {r.quantity} | {r.case} | {r.thesis} ({r.where}) | {r.reproduced} | {r.ci95} | {r.seeds} | "
+        mark = " (a_w)" if r.kind in CALIBRATED_KINDS else ""
+        parts.append(f"| {r.quantity}{mark} | {r.case} | {r.thesis} ({r.where}) | {r.reproduced} | {r.ci95} | {r.seeds} | "
                      f"{agreement} |")
     agree, differ = (sum(r.agreement == a for r in rows) for a in (AGREES, DIFFERS))
-    parts += ["", f"{len(rows)} rows: {agree} agree, {differ} differ, {len(rows) - agree - differ} not judged (n/a)."]
+    parts += ["", f"{len(rows)} rows: {agree} agree, {differ} differ, {len(rows) - agree - differ} not judged (n/a).",
+              "", CALIBRATED_NOTE]
     return parts
+
+
+# Rows whose values are set by how many receptors bind at a wall contact, and so by the
+# cell-wall repulsion a_w = 200: a choice calibrated on one event (contact/REPORT.md).
+CALIBRATED_KINDS = ("bonds", "sites", "hotspot", "straight")
+CALIBRATED_NOTE = ("(a_w): the row depends on the cell-wall repulsion a_w = 200 (`cell.membrane_wall_repulsion`), a "
+                   "choice calibrated on one event, the first wall contact of the curved f = 30 case, to the thesis's "
+                   "\"few bonds, brief contacts\" (`reproductions/chapter6/contact/`); it is not a prediction.")
 
 
 REASONS = {
@@ -162,9 +172,10 @@ REASONS = {
              "two seed means is dominated by that noise and by the different wall contacts of each realisation.",
     "offset": "The deviation from the axis in the bends (centrifugal drift) was not larger than in the straight "
               "vessel: check the trajectories (Fig. 6.3) and the flow development.",
-    "leaks": "Plasma or cytoplasm particles crossed the membrane (counted by the solver): a defect of the model's "
-             "bounce-back at this time step, not a thesis difference; it changes the cell volume and the results of "
-             "this case should be read with care.",
+    "leaks": "Plasma or cytoplasm particles crossed the membrane (counted by the solver's exact inside test), which "
+             "the continuous collision of every path with the membrane (solver/ctc/membrane_sweep.hpp) is built to "
+             "prevent: a defect of the program (or a run made before it), not a thesis difference; it changes the "
+             "cell volume and the results of this case should be read with care.",
     "failed": "The run stopped unstable (see the failed-runs table above: where, with how many bonds, and the "
               "program's reason). At the first wall contact many receptors come within d_on at once, and the bonds "
               "(K_s = 467000, each pulling with up to K_s (d_off - l_b0) = 3.5e4 on a vertex of mass 1) stretch a "
@@ -184,7 +195,10 @@ def differs_section(rows):
         items = "; ".join(f"{r.quantity} ({r.case}): {r.reproduced} vs thesis {r.thesis}"
                           for r in differing if r.kind == kind)
         parts.append(f"* **{items}.** {REASONS.get(kind, '')}")
-    parts += ["", "These reasons are the likely causes to check first, not measured attributions."]
+    parts += ["", "These reasons are the likely causes to check first. The attribution study "
+              "(`reproductions/chapter6/attribution/REPORT.md`, `make reproduce-chapter6-attribution`) measures "
+              "which of them moves each row: the time step, the bend angle, the straight length and the shear "
+              "modulus, each changed in the case of a differing row."]
     return parts
 
 
