@@ -9,7 +9,9 @@ namespace biofsi::ctc {
 
 class VesselWall final : public dpd::WallGeometry {
 public:
-  explicit VesselWall(geometry::Vessel vessel) : vessel_(std::move(vessel)) {}
+  // The per-particle queries of each step visit only the centreline pieces that can be
+  // nearest (Vessel::index_closest_points: the same answers to the last bit).
+  explicit VesselWall(geometry::Vessel vessel) : vessel_(std::move(vessel)) { vessel_.index_closest_points(); }
   double signed_distance(const Vec3& x) const override { return vessel_.signed_distance(x); }
   Vec3 outward_normal(const Vec3& x) const override { return vessel_.outward_normal(x); }
   const geometry::Vessel& vessel() const { return vessel_; }

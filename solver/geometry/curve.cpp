@@ -1,5 +1,7 @@
 #include "geometry/curve.hpp"
 
+#include "geometry/closest_piece_grid.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -150,10 +152,11 @@ Vec3 PiecewiseCurve::tangent(double s) const {
 
 double PiecewiseCurve::curvature(double s) const { return pieces_[locate(s).piece].curvature(); }
 
-ClosestPoint PiecewiseCurve::closest_in_one_copy(const Vec3& x, double bound) const {
+ClosestPoint PiecewiseCurve::closest_in_one_copy(const Vec3& x, double bound, std::uint32_t pieces) const {
   ClosestPoint best;
   best.distance = bound;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    if (!(pieces >> i & 1u)) continue;  // never the nearest here (closest_piece_grid.hpp)
     const CurvePiece& p = pieces_[i];
     const double reach = best.distance + p.bounding_radius();
     if ((x - p.bounding_centre()).squaredNorm() > reach * reach) continue;  // cannot be nearer
@@ -170,17 +173,25 @@ ClosestPoint PiecewiseCurve::closest(const Vec3& x, bool with_arclength) const {
   ClosestPoint best;
   double shift = 0.0;  // copy index of best
   if (!periodic()) {
-    best = closest_in_one_copy(x, INFINITY);
+    const ClosestPieceGrid::Candidates* table = grid_ ? grid_->at(x) : nullptr;
+    best = closest_in_one_copy(x, INFINITY, table ? table->mask : ~std::uint32_t{0});
   } else {
     // Copies k-1, k, k+1 around the copy whose slab along the period contains x suffice when
     // each copy stays inside its slab (true for the vessels here: y never decreases along the
     // centreline); a point of copy k+2 shifted back by one period is always nearer to x.
     // Copy k first: its result prunes most pieces of the other two.
-    const double along = (x - pieces_.front().start()).dot(period_) / period_.squaredNorm();
-    const double k0 = std::floor(along);
+    const double k0 = std::floor(copy_coordinate(x));
+    const ClosestPieceGrid::Candidates* table = grid_ ? grid_->at(x) : nullptr;
+    // The table's bits of copy k (all pieces where the table does not cover k0 - 1 .. k0 + 1).
+    const int n = static_cast<int>(pieces_.size());
+    const bool covered = table && k0 - 1.0 >= table->first_copy && k0 + 1.0 < table->first_copy + table->copies;
+    const auto pieces_of = [&](double k) {
+      if (!covered) return ~std::uint32_t{0};
+      return (table->mask >> ((static_cast<int>(k) - table->first_copy) * n)) & ((std::uint32_t{1} << n) - 1u);
+    };
     best.distance = INFINITY;
     for (double k : {k0, k0 - 1.0, k0 + 1.0}) {
-      const ClosestPoint c = closest_in_one_copy(x - k * period_, best.distance);
+      const ClosestPoint c = closest_in_one_copy(x - k * period_, best.distance, pieces_of(k));
       if (c.piece >= 0 && c.distance < best.distance) best = c, best.point += k * period_, shift = k;
     }
   }
@@ -188,6 +199,16 @@ ClosestPoint PiecewiseCurve::closest(const Vec3& x, bool with_arclength) const {
   const CurvePiece& p = pieces_[best.piece];
   best.s = p.arclength_of(best.point - shift * period_) + offsets_[best.piece] + shift * length();
   return best;
+}
+
+double PiecewiseCurve::copy_coordinate(const Vec3& x) const {
+  return (x - pieces_.front().start()).dot(period_) / period_.squaredNorm();
+}
+
+void PiecewiseCurve::index_closest_pieces(const Eigen::AlignedBox3d& region, double cell) {
+  grid_.reset();  // the table is built with the full search
+  auto grid = std::make_shared<const ClosestPieceGrid>(*this, region, cell);
+  if (grid->enabled()) grid_ = std::move(grid);
 }
 
 double PiecewiseCurve::max_tangent_jump() const {

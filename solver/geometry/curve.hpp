@@ -3,9 +3,14 @@
 // optionally repeated periodically by a translation (the vessel centreline of thesis
 // Fig. 6.1, periodic along y). Every query is exact (closed form per piece), no sampling.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace biofsi::geometry {
+
+class ClosestPieceGrid;
 
 using Vec3 = Eigen::Vector3d;
 
@@ -79,6 +84,13 @@ public:
   double curvature(double s) const;
   // with_arclength = false leaves s at 0 (one atan2 less: distance and tangent queries).
   ClosestPoint closest(const Vec3& x, bool with_arclength = true) const;
+  // Tabulates which pieces can be nearest over `region` in cubes of `cell`
+  // (closest_piece_grid.hpp): closest() then visits only those, with the same answer to the
+  // last bit. Copies of the curve share the table.
+  void index_closest_pieces(const Eigen::AlignedBox3d& region, double cell);
+  // Where x lies along the period, in periods from the curve's start (periodic curves):
+  // closest() starts from copy floor(copy_coordinate(x)).
+  double copy_coordinate(const Vec3& x) const;
 
   // Largest change |t(s_j^+) - t(s_j^-)| and |p(s_j^+) - p(s_j^-)| over the joints
   // (including the periodic seam): zero for a C1 curve.
@@ -92,12 +104,14 @@ private:
     Vec3 shift;
   };
   Local locate(double s) const;
-  // Without s (best.s = 0), pruned by the pieces' bounding spheres against `bound`.
-  ClosestPoint closest_in_one_copy(const Vec3& x, double bound) const;
+  // Without s (best.s = 0), pruned by the pieces' bounding spheres against `bound`, over
+  // the pieces whose bit is set in `pieces`.
+  ClosestPoint closest_in_one_copy(const Vec3& x, double bound, std::uint32_t pieces = ~std::uint32_t{0}) const;
 
   std::vector<CurvePiece> pieces_;
   std::vector<double> offsets_;
   Vec3 period_;
+  std::shared_ptr<const ClosestPieceGrid> grid_;
 };
 
 }  // namespace biofsi::geometry

@@ -40,6 +40,11 @@ Vec3 Vessel::outward_normal(const Vec3& x) const {
 
 Vec3 Vessel::flow_direction(const Vec3& x) const { return closest(x, false).tangent; }
 
+void Vessel::index_closest_points(double margin, double cell) {
+  const Eigen::AlignedBox3d box = bounding_box();
+  centreline_.index_closest_pieces(Eigen::AlignedBox3d(box.min().array() - margin, box.max().array() + margin), cell);
+}
+
 Vec3 Vessel::in_plane_normal(double s) const { return plane_normal_.cross(centreline_.tangent(s)).normalized(); }
 
 Vec3 Vessel::wall_point(double s, double phi) const {

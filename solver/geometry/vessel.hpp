@@ -32,7 +32,8 @@
 // too because D/2 < R1, R2 (the inner wall of a bend does not fold) and distinct parts of the
 // centreline are further apart than D.
 //
-// Cost of a query: closed-form closest points on the 5 pieces of 3 periodic copies.
+// Cost of a query: closed-form closest points on the 5 pieces of 3 periodic copies, or on
+// the one or two that can be nearest after index_closest_points().
 //
 // Vessel has the signatures of dpd::WallGeometry (solver/dpd/walls.hpp: signed_distance,
 // outward_normal, phi < 0 in the fluid); geometry must not depend on dpd, so the adapter
@@ -58,6 +59,10 @@ public:
   ClosestPoint closest(const Vec3& x, bool with_arclength = true) const {
     return centreline_.closest(x, with_arclength);
   }
+  // Tabulates the centreline pieces that can be nearest (PiecewiseCurve::index_closest_pieces)
+  // over the tube's bounding box grown by `margin`, in cubes of `cell`: the same answers, for
+  // the per-particle queries of a DPD step.
+  void index_closest_points(double margin = 2.0, double cell = 1.0);
 
   // Point on the wall at centreline arclength s and angle phi around the centreline.
   Vec3 wall_point(double s, double phi) const;
