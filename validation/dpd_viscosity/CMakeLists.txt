@@ -1,1 +1,1 @@
-biofsi_validation_case(dpd_viscosity LIBS biofsi_dpd QUICK_TIMEOUT 180)
+biofsi_validation_case(dpd_viscosity LIBS biofsi_dpd)
