@@ -14,22 +14,15 @@ sys.path.insert(0, FIGURES)
 
 import ctc_runs  # noqa: E402
 
+sys.path.insert(0, HERE)
+import ctc_fixture  # noqa: E402
+
 
 def write_run(folder, seed, transit_time):
-    """A run folder as solver/ctc/transit_writers.cpp writes it (the tables the report reads)."""
-    os.makedirs(folder)
-    files = {
-        "summary.csv": f"finished,transit_time,seed\n1,{transit_time},{seed}\n",
-        "series.csv": "time,y,bonds\n" + "".join(f"{0.01 * k:.2f},{0.3 * k},{k % 3}\n" for k in range(500)),
-        "bond_events.csv": "time,formed,ligand_arclength,ligand_y,ligand_z\n1.5,1,40.5,30,7\n",
-        "bond_histogram.csv": "bonds,samples\n0,400\n1,100\n",
-        "scene.ini": f"[run]\nseed = {seed}\n",
-        "run.json": '{"git_revision": "abc1234", "status": "finished"}\n',
-        "membrane_0000.vtp": "<VTKFile/>\n",
-    }
-    for name, text in files.items():
-        with open(os.path.join(folder, name), "w") as f:
-            f.write(text)
+    ctc_fixture.write_run(folder, {"finished": 1, "transit_time": transit_time, "seed": seed},
+                          "time,y,bonds\n" + "".join(f"{0.01 * k:.2f},{0.3 * k},{k % 3}\n" for k in range(500)),
+                          seed, histogram="bonds,samples\n0,400\n1,100\n",
+                          extra_files={"membrane_0000.vtp": "<VTKFile/>\n"})
 
 
 class ArchiveTest(unittest.TestCase):

@@ -13,24 +13,16 @@ sys.path.insert(0, FIGURES)
 
 import chapter6_attribution  # noqa: E402
 
+sys.path.insert(0, HERE)
+import ctc_fixture  # noqa: E402
+
 
 def write_run(folder, mean_bonds, max_bonds):
-    """The tables of one ended curved f = 30 run (solver/ctc/transit_writers.cpp's columns)."""
-    os.makedirs(folder)
-    columns = {"finished": 1, "transit_time": 15.0, "mean_bonds": mean_bonds, "max_bonds": max_bonds,
+    """One ended curved f = 30 run."""
+    summary = {"finished": 1, "transit_time": 15.0, "mean_bonds": mean_bonds, "max_bonds": max_bonds,
                "bonds_formed": 3, "formation_sites": 2, "max_area_expansion": 0.01, "max_leaks": 0, "seconds": 10}
-    files = {
-        "summary.csv": ",".join(columns) + "\n" + ",".join(str(v) for v in columns.values()) + "\n",
-        "series.csv": "time,y,z,speed,bonds,axis_offset\n" + "".join(
-            f"{0.01 * k:.2f},{0.3 * k},7,10,{k % 2},1\n" for k in range(200)),
-        "bond_events.csv": "time,formed,ligand_arclength,ligand_y,ligand_z\n1.5,1,40.5,30,7\n",
-        "bond_histogram.csv": "bonds,fraction\n0,0.95\n1,0.05\n",
-        "scene.ini": "[run]\nseed = 1\n",
-        "run.json": '{"git_revision": "abc1234"}\n',
-    }
-    for name, text in files.items():
-        with open(os.path.join(folder, name), "w") as f:
-            f.write(text)
+    series = "time,y,z,speed,bonds,axis_offset\n" + "".join(f"{0.01 * k:.2f},{0.3 * k},7,10,{k % 2},1\n" for k in range(200))
+    ctc_fixture.write_run(folder, summary, series)
 
 
 class AttributionTest(unittest.TestCase):
