@@ -8,7 +8,7 @@
 #   OUT      results folder: OUT/<name>/ holds each case's run (summary.csv, series.csv, ...)
 # ONLY=name1,name2 restricts the sweep to those cases. Cases run in parallel (JOBS, default: the number of cores, one OpenMP thread
 # each); a case whose summary.csv exists is skipped, and a case stopped part way
-# (a signal, a stopped session: its run folder holds a checkpoint) is resumed from
+# (a signal, a stopped machine: its run folder holds a checkpoint) is resumed from
 # its checkpoint (biofsi PROGRAM --resume), so a rerun continues a sweep. A
 # checkpoint the program refuses (another format) restarts the case from its
 # start. A failed case is reported, its folder moved to OUT/failed/, and the
