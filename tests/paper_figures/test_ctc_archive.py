@@ -65,6 +65,23 @@ class ArchiveTest(unittest.TestCase):
         self.assertEqual([(r.seed, r.archived) for r in runs], [(1, False), (2, True)])
         self.assertEqual(runs[0].summary["transit_time"], 30.0)
 
+    def test_the_archive_names_the_scene_relative_to_the_repository(self):
+        import run_archive
+        run = os.path.join(self.tmp.name, "absolute", "curved_f15_s1")
+        scene = os.path.join(run_archive.ROOT, "reproductions", "chapter6", "scenes", "curved.ini")
+        write_run(run, 1, 28.5)
+        with open(os.path.join(run, "scene.ini"), "w") as f:
+            f.write(f"# biofsi scene 'curved', resolved from {scene}\n[run]\nseed = 1\n")
+        with open(os.path.join(run, "run.json"), "w") as f:
+            f.write(f'{{"scene_file": "{scene}", "git_revision": "abc1234"}}\n')
+        target = os.path.join(self.tmp.name, "archived")
+        run_archive.archive_run(run, target, ["scene.ini", "run.json"])
+        for name in ("scene.ini", "run.json"):
+            with open(os.path.join(target, name)) as f:
+                text = f.read()
+            self.assertIn("reproductions/chapter6/scenes/curved.ini", text)
+            self.assertNotIn(run_archive.ROOT, text)
+
     def test_archiving_twice_gives_the_same_bytes(self):
         path = os.path.join(self.archive, "curved_f15_s1", "series.csv.gz")
         first = open(path, "rb").read()
