@@ -157,50 +157,36 @@ void write_bond_histogram(const std::filesystem::path& file, const std::map<int,
 }
 
 void write_summary(const std::filesystem::path& file, const TransitSummary& out) {
-  io::CsvWriter summary(file, {"finished",
-                               "transit_time",
-                               "mean_speed",
-                               "mean_bonds",
-                               "max_bonds",
-                               "bonds_formed",
-                               "formation_sites",
-                               "hotspot_arclength",
-                               "max_area_expansion",
-                               "min_volume_ratio",
-                               "max_leaks",
-                               "max_height",
-                               "max_axis_offset",
-                               "steps",
-                               "particles",
-                               "seconds",
-                               "mean_substeps",
-                               "max_substeps",
-                               "max_contact_area",
-                               "membrane_contacts",
-                               "pinned",
-                               "squeezed"});
-  summary.row({double(out.finished),
-               out.transit_time,
-               out.mean_speed,
-               out.mean_bonds,
-               double(out.max_bonds),
-               double(out.bonds_formed),
-               double(out.formation_sites),
-               out.hotspot_arclength,
-               out.max_area_expansion,
-               out.min_volume_ratio,
-               double(out.max_leaks),
-               out.max_height,
-               out.max_axis_offset,
-               double(out.steps),
-               double(out.particles),
-               out.seconds,
-               out.mean_substeps,
-               double(out.max_substeps),
-               out.max_contact_area,
-               double(out.membrane_contacts),
-               double(out.pinned),
-               double(out.squeezed)});
+  // Each column's name beside its value: the header and the row cannot drift apart.
+  const std::pair<const char*, double> columns[] = {
+      {"finished", double(out.finished)},
+      {"transit_time", out.transit_time},
+      {"mean_speed", out.mean_speed},
+      {"mean_bonds", out.mean_bonds},
+      {"max_bonds", double(out.max_bonds)},
+      {"bonds_formed", double(out.bonds_formed)},
+      {"formation_sites", double(out.formation_sites)},
+      {"hotspot_arclength", out.hotspot_arclength},
+      {"max_area_expansion", out.max_area_expansion},
+      {"min_volume_ratio", out.min_volume_ratio},
+      {"max_leaks", double(out.max_leaks)},
+      {"max_height", out.max_height},
+      {"max_axis_offset", out.max_axis_offset},
+      {"steps", double(out.steps)},
+      {"particles", double(out.particles)},
+      {"seconds", out.seconds},
+      {"mean_substeps", out.mean_substeps},
+      {"max_substeps", double(out.max_substeps)},
+      {"max_contact_area", out.max_contact_area},
+      {"membrane_contacts", double(out.membrane_contacts)},
+      {"pinned", double(out.pinned)},
+      {"squeezed", double(out.squeezed)},
+  };
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& [name, value] : columns) names.emplace_back(name), values.push_back(value);
+  io::CsvWriter summary(file, names);
+  summary.row(values);
 }
 
 }  // namespace biofsi::ctc
