@@ -69,14 +69,18 @@ struct CellParameters {
   int mesh_level = 4;  // icosphere subdivision
   // Membrane and bond forces sub-cycled per DPD step (r-RESPA), adaptively: at least
   // `substeps`, and as many as omega_max dt / substep_phase where omega_max bounds the
-  // stiffest vertex's frequency (springs and bonds, dpd::Simulation::AdaptiveSubsteps), at
-  // most `max_substeps`. A bond (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) is far
+  // stiffest vertex's frequency (springs, bending and bonds, dpd::Simulation::AdaptiveSubsteps),
+  // at most `max_substeps`. A bond (K_s = 4.67e5, sqrt(K_s) dt = 0.68 at dt = 1e-3) is far
   // stiffer than the fluid's forces, and a WLC spring's stiffness grows as
   // 1/(1 - l/l_max)^3. Measured (curved, f = 30, seed 1, first bonded wall contact at
   // t = 3.1-3.4) with fixed counts: 40 sub-steps at dt = 1e-3 and 10 at dt = 2.5e-4 (the
   // same h = 2.5e-5) both drove a spring past l_max at t = 3.22 with 15-22 bonds, so did
   // mu0 three times larger (t = 3.245); 160 (h = 6.25e-6) came through with up to 39 bonds.
-  // Adaptive sub-steps pay for that only during such contacts.
+  // Adaptive sub-steps pay for that only during such contacts. The bending term joined the
+  // bound when the curved f = 45 seed-2 run went unstable at its bonded bend-3 impact
+  // (t = 10.156): the membrane crumpled against the wall, its flattened triangle pairs 30-1000
+  // times stiffer than the springs (power-iteration eigenvalue up to 2.9e9 against the
+  // springs' 1e6), while 21-22 sub-steps, chosen from the springs alone, are stable only to 1.9e9.
   int substeps = 20;
   int max_substeps = 2560;
   double substep_phase = 0.1;              // omega_max h per sub-step (velocity Verlet: stable below 2)

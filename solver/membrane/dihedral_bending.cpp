@@ -46,4 +46,27 @@ double DihedralBending::add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& 
   return energy;
 }
 
+// The Hessian of one pair's k_b [1 - cos(theta - theta0)] is
+//   k_b [cos(theta - theta0) g g^T + sin(theta - theta0) d2theta/dx2],
+// g = dtheta/d(a, b, c, d). The rank-one part's block (v, w) is g_v g_w^T, whose rows sum to at
+// most sqrt3 |g_v| |g_w| (Gershgorin, as spring_block_row_bound). The curvature part's blocks
+// scale as the same products (d2theta/da2 has norm <= 2 |g_a|^2, the torsion Hessian of Blondel
+// and Karplus), so the rank-one bound counted curvature_factor times covers both. Measured
+// (tests/membrane/test_stiffness_bound.cpp) against the central-difference Hessian's row
+// sums on randomly crumpled meshes, and against the power-iteration eigenvalue at the curved
+// f = 45 seed-2 bonded wall contact, where this term was 30-1000 times stiffer than the springs
+// (|g| ~ 1/h grows as a triangle flattens, h its height over the shared edge) and the sub-steps
+// chosen without it went unstable.
+void DihedralBending::add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const {
+  constexpr double curvature_factor = 2.0;
+  const double scale = curvature_factor * std::sqrt(3.0) * k_b_;
+  for (const Dihedral& h : dihedrals_) {
+    const DihedralAngle angle = dihedral_angle_with_gradient(x.col(h.a), x.col(h.b), x.col(h.c), x.col(h.d));
+    double norms[4], sum = 0.0;
+    for (int v = 0; v < 4; ++v) sum += norms[v] = angle.gradient[v].norm();
+    const int vertex[4] = {h.a, h.b, h.c, h.d};
+    for (int v = 0; v < 4; ++v) rows[vertex[v]] += scale * norms[v] * sum;
+  }
+}
+
 }  // namespace biofsi::membrane

@@ -30,6 +30,9 @@ public:
 
   std::string name() const override { return "dihedral bending (eq. 86)"; }
   double add_forces(const Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& forces) const override;
+  // Each pair adds curvature_factor sqrt3 k_b |g_v| sum_w |g_w| to its vertex v (g the
+  // gradient of its angle): see the .cpp for why, and for what it bounds.
+  void add_stiffness_bound(const Eigen::Matrix3Xd& x, Eigen::VectorXd& rows) const override;
 
   double spontaneous_angle(int dihedral) const { return std::atan2(sin_theta0_[dihedral], cos_theta0_[dihedral]); }
   double stiffness() const { return k_b_; }

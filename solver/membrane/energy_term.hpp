@@ -25,8 +25,9 @@ public:
   // Adds to rows[i] an upper bound of the absolute row sums of the energy's Hessian at
   // the rows of vertex i (Gershgorin: the highest frequency of vertices of mass m is at
   // most sqrt(max rows / m)); used to choose integration sub-steps. The default adds
-  // nothing: only the springs stiffen without bound (as l -> l_max), the other terms
-  // stay far softer at the Table 6.1 moduli.
+  // nothing: two terms stiffen without bound, the springs as l -> l_max and the bending as
+  // a triangle flattens (both bound theirs); the area and volume terms stay far softer at
+  // the Table 6.1 moduli.
   virtual void add_stiffness_bound(const Eigen::Matrix3Xd& /*x*/, Eigen::VectorXd& /*rows*/) const {}
   // E at x (by add_forces into scratch: one formula for energy and force).
   double energy(const Eigen::Matrix3Xd& x) const {

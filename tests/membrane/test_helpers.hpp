@@ -39,4 +39,29 @@ inline Eigen::Matrix3Xd forces_of(const EnergyTerm& term, const Eigen::Matrix3Xd
   return f;
 }
 
+// The Hessian d2E/dx2 by central differences of the forces (step h), and its absolute row
+// sums per vertex: the largest over the vertex's three rows (what add_stiffness_bound bounds).
+inline Eigen::MatrixXd finite_difference_hessian(const EnergyTerm& term, const Eigen::Matrix3Xd& x, double h) {
+  const Eigen::Index n = x.size();
+  Eigen::MatrixXd H(n, n);
+  Eigen::Matrix3Xd y = x;
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const double saved = y.data()[c];
+    y.data()[c] = saved + h;
+    const Eigen::Matrix3Xd up = forces_of(term, y);
+    y.data()[c] = saved - h;
+    const Eigen::Matrix3Xd down = forces_of(term, y);
+    y.data()[c] = saved;
+    const Eigen::Matrix3Xd difference = up - down;
+    H.col(c) = -Eigen::Map<const Eigen::VectorXd>(difference.data(), n) / (2 * h);
+  }
+  return H;
+}
+
+inline Eigen::VectorXd vertex_row_sums(const Eigen::MatrixXd& H) {
+  Eigen::VectorXd rows(H.rows() / 3);
+  for (Eigen::Index i = 0; i < rows.size(); ++i) rows[i] = H.middleRows(3 * i, 3).cwiseAbs().rowwise().sum().maxCoeff();
+  return rows;
+}
+
 }  // namespace biofsi::membrane::test_support

@@ -1,17 +1,20 @@
 // The springs' stiffness bound (WlcPowSprings::add_stiffness_bound), which chooses the
 // membrane's integration sub-steps: d2U/dl2 against the central difference of the tension,
 // and the per-vertex bound against the Gershgorin row sums of the Hessian taken by central
-// differences of the forces, on a stretched mesh with springs up to l/l_max = 0.95.
+// differences of the forces, on a stretched mesh with springs up to l/l_max = 0.95; the same
+// for the bending term (DihedralBending::add_stiffness_bound) on crumpled meshes.
 #include <gtest/gtest.h>
 
+#include "membrane/dihedral_bending.hpp"
 #include "membrane/icosphere.hpp"
 #include "membrane/parameters.hpp"
 #include "membrane/wlc_pow.hpp"
 #include "test_helpers.hpp"
 
 using namespace biofsi::membrane;
-using biofsi::membrane::test_support::forces_of;
+using biofsi::membrane::test_support::finite_difference_hessian;
 using biofsi::membrane::test_support::perturbed;
+using biofsi::membrane::test_support::vertex_row_sums;
 
 TEST(WlcPowStiffness, IsTheDerivativeOfTheTension) {
   const double l_max = 1.0, p = 0.01, k_p = 0.002, m = 2.0, kBT = 1.0, h = 1e-6;
@@ -31,27 +34,35 @@ TEST(WlcPowStiffness, BoundsTheHessianRowSums) {
   ASSERT_LT(springs.largest_extension(x), 0.99);
   Eigen::VectorXd bound = Eigen::VectorXd::Zero(x.cols());
   springs.add_stiffness_bound(x, bound);
-  // Hessian columns by central differences of the forces; row sums per vertex.
-  const double h = 1e-7;
-  const Eigen::Index n = x.size();
-  Eigen::MatrixXd H(n, n);
-  Eigen::Matrix3Xd y = x;
-  for (Eigen::Index c = 0; c < n; ++c) {
-    const double saved = y.data()[c];
-    y.data()[c] = saved + h;
-    const Eigen::Matrix3Xd up = forces_of(springs, y);
-    y.data()[c] = saved - h;
-    const Eigen::Matrix3Xd down = forces_of(springs, y);
-    y.data()[c] = saved;
-    const Eigen::Matrix3Xd difference = up - down;
-    H.col(c) = -Eigen::Map<const Eigen::VectorXd>(difference.data(), n) / (2 * h);
-  }
+  const Eigen::VectorXd rows = vertex_row_sums(finite_difference_hessian(springs, x, 1e-7));
   double tightest = 1e300;
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
-    const double row = H.middleRows(3 * i, 3).cwiseAbs().rowwise().sum().maxCoeff();
-    EXPECT_LE(row, bound[i] * (1 + 1e-6)) << "vertex " << i;
-    tightest = std::min(tightest, bound[i] / row);
+    EXPECT_LE(rows[i], bound[i] * (1 + 1e-6)) << "vertex " << i;
+    tightest = std::min(tightest, bound[i] / rows[i]);
   }
   // A bound, not a gross over-estimate: it sets the cost of every sub-step.
+  EXPECT_LT(tightest, 4.0);
+}
+
+// Crumpled shapes of the kind a membrane pressed against the wall takes: the sphere squashed
+// into a pancake (pairs folded at its rim), and each coordinate moved at random by up to 0.8,
+// two thirds of an edge (flattened, nearly degenerate triangles; pairs bent by up to pi),
+// four seeds each. Over 30 seeds, and with moves up to 2.0, the bound stayed >= 2.18 times
+// the row sums: curvature_factor = 2 is a margin of 2, not a fit.
+TEST(DihedralBendingStiffness, BoundsTheHessianRowSums) {
+  const TriangleMesh mesh = icosphere(2, 4.5);
+  const DihedralBending bending(mesh, 841.12);
+  const Eigen::Matrix3Xd squash = Eigen::Vector3d(1.0, 1.0, 0.05).asDiagonal() * mesh.vertices();
+  double tightest = 1e300;
+  for (unsigned seed = 1; seed <= 4; ++seed)
+    for (const Eigen::Matrix3Xd& x : {perturbed(mesh.vertices(), 0.8, seed), perturbed(squash, 0.3, seed)}) {
+      Eigen::VectorXd bound = Eigen::VectorXd::Zero(x.cols());
+      bending.add_stiffness_bound(x, bound);
+      const Eigen::VectorXd rows = vertex_row_sums(finite_difference_hessian(bending, x, 1e-7));
+      for (Eigen::Index i = 0; i < x.cols(); ++i) {
+        EXPECT_LE(rows[i], bound[i] * (1 + 1e-6)) << "vertex " << i << ", seed " << seed;
+        tightest = std::min(tightest, bound[i] / rows[i]);
+      }
+    }
   EXPECT_LT(tightest, 4.0);
 }
