@@ -48,7 +48,10 @@ profile_seeds() { echo ""; }  # no seeds: one run per case
 settings=$(profile_settings "$profile") || { echo "sweep.sh: PROFILE '$profile' must be smoke, quick or thesis" >&2; exit 2; }
 seeds=$(profile_seeds "$profile")
 
-: > "$out/commands.txt"
+# This sweep's own command list (run_case reads it): commands.txt is its copy for users, which
+# another sweep into the same OUT may rewrite meanwhile.
+commands=$(mktemp "$out/.commands.XXXXXX")
+trap 'rm -f "$commands"' EXIT
 pending=()
 lines=()
 while IFS= read -r line; do
@@ -65,13 +68,14 @@ for seed in ${seeds:-none}; do
     [[ $seed != none ]] && run=${name}_s$seed seed_set="--set run.seed=$seed"
     # The run folder is OUT/<run>/<run>: results root OUT/<run>, run id = run.
     cmd="OMP_NUM_THREADS=1 $biofsi $program $here/$scene $sets $seed_set $settings --results $out/$run.run --run-id $run"
-    echo "$cmd" >> "$out/commands.txt"
+    echo "$cmd" >> "$commands"
     if [[ -s $out/$run/summary.csv ]]; then echo "sweep: $run done already (skipped)"; continue; fi
     pending+=("$run")
   done
 done
 
-total=$(wc -l < "$out/commands.txt")
+cp "$commands" "$out/commands.txt"
+total=$(wc -l < "$commands")
 cat > "$out/slurm.sh" <<SLURM
 #!/usr/bin/env bash
 #SBATCH --job-name=biofsi-$(basename "$out")
@@ -91,7 +95,8 @@ resume_case() {  # name dir: continues the run in dir from its checkpoint; its e
 }
 run_case() {  # name: runs its command line (or resumes it), then moves the run folder to OUT/<name>
   local name=$1 line dir rc=0
-  line=$(awk -v n="$name" '$NF == n' "$out/commands.txt" | head -1)  # the line ending in --run-id <name>
+  line=$(awk -v n="$name" '$NF == n' "$commands" | head -1)  # the line ending in --run-id <name>
+  [[ -n $line ]] || { echo "sweep: $name: no command line for it in $commands"; return 1; }
   dir=$(compgen -G "$out/$name.run/*/$name" | head -1)
   if [[ -n $dir && -n $(ls -A "$dir/checkpoint" 2>/dev/null) ]]; then
     resume_case "$name" "$dir" || rc=$?
@@ -120,7 +125,7 @@ run_case() {  # name: runs its command line (or resumes it), then moves the run 
   fi
 }
 export -f run_case resume_case
-export out biofsi program
+export out biofsi program commands
 
 # What the pending cilium cases cost, before they start: each case's cell updates per period
 # (biofsi cilium --plan) at the one-thread rate make bench measured for the coupled step at
@@ -130,7 +135,7 @@ plan_cost() {
   [[ -s $bench_csv ]] || bench_csv=""
   local total_hours=0 name line plan n per_period max_p rate
   for name in "${pending[@]}"; do
-    line=$(awk -v n="$name" '$NF == n' "$out/commands.txt" | head -1)
+    line=$(awk -v n="$name" '$NF == n' "$commands" | head -1)
     plan=$(eval "${line% --results *} --plan" 2>&1 | grep '^plan:') || { echo "sweep: plan: $name: $plan"; continue; }
     n=$(sed 's/.*cells_per_length=\([0-9]*\).*/\1/' <<< "$plan")
     per_period=$(sed 's/.*cell_updates_per_period=\([^ ]*\).*/\1/' <<< "$plan")
