@@ -7,6 +7,7 @@
 
 #include "membrane/dihedral_bending.hpp"
 #include "membrane/icosphere.hpp"
+#include "membrane/membrane.hpp"
 #include "membrane/parameters.hpp"
 #include "membrane/wlc_pow.hpp"
 #include "test_helpers.hpp"
@@ -65,4 +66,19 @@ TEST(DihedralBendingStiffness, BoundsTheHessianRowSums) {
       }
     }
   EXPECT_LT(tightest, 4.0);
+}
+
+// The membrane's bound (what chooses the CTC's sub-steps) is its springs' plus its bending's:
+// on a crumpled mesh the bending pairs dominate it.
+TEST(MembraneStiffness, SumsTheSpringsAndTheBending) {
+  const TriangleMesh mesh = icosphere(2, 4.5);
+  const MembraneParameters p;
+  const Eigen::Matrix3Xd squash = Eigen::Vector3d(1.0, 1.0, 0.05).asDiagonal() * mesh.vertices();
+  const Eigen::Matrix3Xd x = perturbed(squash, 0.3, 1);
+  Eigen::VectorXd whole = Eigen::VectorXd::Zero(x.cols()), springs = whole, bending = whole;
+  Membrane(mesh, p).add_stiffness_bound(x, whole);
+  WlcPowSprings(mesh, p.wlc).add_stiffness_bound(x, springs);
+  DihedralBending(mesh, p.bending_stiffness, p.spontaneous_angle).add_stiffness_bound(x, bending);
+  for (Eigen::Index i = 0; i < x.cols(); ++i) EXPECT_NEAR(whole[i], springs[i] + bending[i], 1e-12 * whole[i]) << i;
+  EXPECT_GT(bending.maxCoeff(), springs.maxCoeff());
 }
