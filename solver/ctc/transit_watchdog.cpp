@@ -43,9 +43,11 @@ void TransitWatchdog::after_step() const {
   if (!(travel <= max_step_travel))
     throw std::runtime_error(fmt::format(
         "ctc: unstable at {}: a {} particle at {} moves at speed {:.4g}, {:.4g} r_c per step at fluid.dt = {:g} "
-        "(the watchdog stops above {:g}): the forces blew up; lower fluid.dt or flow.force_density",
+        "(the watchdog stops above {:g}, the step took {} membrane sub-steps): the forces blew up; lower fluid.dt "
+        "or flow.force_density, or for a membrane vertex cell.substep_phase (now {:g})",
         step_and_time(system_), type_name(p.type[which]), place(system_.to_thesis(p.position(which))),
-        std::sqrt(fastest), travel, dt, max_step_travel));
+        std::sqrt(fastest), travel, dt, max_step_travel, system_.fluid().last_fast_substeps(),
+        system_.parameters().cell.substep_phase));
 }
 
 void TransitWatchdog::after_sample(const CellSample& s) const {

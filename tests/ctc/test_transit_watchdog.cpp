@@ -43,6 +43,8 @@ TEST(TransitWatchdog, StopsAParticleFasterThanTheStepResolves) {
   EXPECT_NE(m.find("unstable at t = 0.001 (step 1)"), std::string::npos) << m;
   EXPECT_NE(m.find("moves at speed 6"), std::string::npos) << m;
   EXPECT_NE(m.find("lower fluid.dt"), std::string::npos) << m;
+  EXPECT_NE(m.find("the step took 20 membrane sub-steps"), std::string::npos) << m;  // the small case at rest
+  EXPECT_NE(m.find("cell.substep_phase (now 0.1)"), std::string::npos) << m;
 }
 
 TEST(TransitWatchdog, StopsALeak) {
