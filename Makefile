@@ -86,9 +86,11 @@ reproduce-chapter6-attribution: build
 	bash reproductions/reproduce_sweep.sh 6 $(BUILD) $(PROFILE) attribution
 
 # Copy the ended chapter 6 runs' tables into reproductions/chapter6/runs/$(PROFILE) (committed:
-# the report of a fresh clone keeps them; paper-figures/archive_ctc_runs.py).
+# the report of a fresh clone keeps them; paper-figures/archive_ctc_runs.py). STUDY=contact or
+# STUDY=attribution archives a side study's runs into reproductions/chapter6/STUDY/runs/$(PROFILE).
 archive-chapter6:
-	$(PYTHON) paper-figures/archive_ctc_runs.py results/chapter6/$(PROFILE)
+	$(PYTHON) paper-figures/archive_ctc_runs.py results/chapter6/$(if $(STUDY),$(STUDY)/)$(PROFILE) \
+	  $(if $(STUDY),reproductions/chapter6/$(STUDY)/runs/$(PROFILE))
 
 # Redraw the figures, comparison table and report of a finished (or partial) sweep.
 figures-chapter4 figures-chapter5 figures-chapter6:

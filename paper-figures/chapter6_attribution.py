@@ -14,7 +14,7 @@ the rows whose value or verdict changed, and per differing baseline row the case
 import os
 import sys
 
-from ctc_runs import ARCHIVE_ROOT, ROOT, case_names, ended, find_runs
+from ctc_runs import ARCHIVE_ROOT, ROOT, case_names, ended, find_runs, study_archive
 from ctc_compare import AGREES, DIFFERS, comparison_rows
 
 STUDY = os.path.join(ROOT, "reproductions", "chapter6", "attribution")
@@ -112,7 +112,7 @@ def main(argv):
     out, report = argv[1], argv[2]
     sets = overrides()
     cases = case_names(CASES_FILE, [])
-    runs = find_runs(out, cases)
+    runs = find_runs(out, cases, archive=study_archive(STUDY, out))
     main_groups = find_runs(MAIN_OUT, sorted({baseline_of(c) for c in cases} | set(case_names())),
                             archive=MAIN_ARCHIVE)
     baselines = {b: rows_of(main_groups, b) for b in dict.fromkeys(baseline_of(c) for c in cases)}

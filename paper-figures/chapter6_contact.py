@@ -17,9 +17,10 @@ import numpy as np
 
 from figure_io import save
 import matplotlib.pyplot as plt  # noqa: E402  (figure_io selected the Agg backend)
-from ctc_runs import ROOT, case_names, find_runs
+from ctc_runs import ROOT, case_names, find_runs, study_archive
 
-CASES_FILE = os.path.join(ROOT, "reproductions", "chapter6", "contact", "cases.txt")
+STUDY = os.path.join(ROOT, "reproductions", "chapter6", "contact")
+CASES_FILE = os.path.join(STUDY, "cases.txt")
 WINDOW_START, WINDOW_END = 2.8, 4.2  # the cell crosses to the outer wall of bend 1 and leaves it (curved f = 30)
 
 
@@ -100,7 +101,7 @@ def main(argv):
         sys.exit(__doc__)
     out, report = argv[1], argv[2]
     os.makedirs(out, exist_ok=True)
-    groups = find_runs(out, case_names(CASES_FILE, []))
+    groups = find_runs(out, case_names(CASES_FILE, []), archive=study_archive(STUDY, out))
     figure = draw(groups, out)
     write_report(report, out, groups, figure)
 

@@ -148,6 +148,13 @@ def run_folders(folder):
     return found
 
 
+def study_archive(study, out):
+    """The committed copies of a side study's runs (reproductions/chapter6/<study>/runs/<profile>)
+    for the results folder OUT (results/chapter6/<study>/<profile>): archive_ctc_runs.py OUT ARCHIVE
+    writes them, find_runs reads them where OUT lacks a run."""
+    return os.path.join(study, "runs", os.path.basename(os.path.normpath(out)))
+
+
 def find_runs(out, cases, archive=None):
     """{case: [Run sorted by seed]} for the folders <case>_s<seed> of OUT, and of ARCHIVE (committed
     copies, ARCHIVE_ROOT/<profile>) for the runs OUT does not have."""

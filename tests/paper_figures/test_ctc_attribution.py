@@ -32,13 +32,18 @@ class AttributionTest(unittest.TestCase):
         self.main, self.out = os.path.join(root, "main"), os.path.join(root, "study")
         write_run(os.path.join(self.main, "curved_f30_s1"), 1.0, 30)  # thesis 0.159 and 7: both differ
         write_run(os.path.join(self.out, "curved_f30-calm_s1"), 0.2, 8)  # within a factor 2 of both
-        write_run(os.path.join(self.out, "curved_f30-rough_s1"), 2.0, 40)  # still differs
+        # The rough case's run is only in the study's committed archive (runs/<profile of OUT>), as on
+        # a fresh clone whose results folder lacks it: the report reads it from there.
+        self.study = os.path.join(root, "attribution")
+        write_run(os.path.join(self.study, "runs", "study", "curved_f30-rough_s1"), 2.0, 40)  # still differs
         self.cases = os.path.join(root, "cases.txt")
         with open(self.cases, "w") as f:
             f.write("# name|scene|overrides\ncurved_f30-calm|x.ini|--set a=1\ncurved_f30-rough|x.ini|--set a=2\n"
                     "curved_f30-unrun|x.ini|--set a=3\n")
-        self.saved = (chapter6_attribution.CASES_FILE, chapter6_attribution.MAIN_OUT, chapter6_attribution.MAIN_ARCHIVE)
+        self.saved = (chapter6_attribution.CASES_FILE, chapter6_attribution.MAIN_OUT, chapter6_attribution.MAIN_ARCHIVE,
+                      chapter6_attribution.STUDY)
         chapter6_attribution.CASES_FILE, chapter6_attribution.MAIN_OUT = self.cases, self.main
+        chapter6_attribution.STUDY = self.study
         chapter6_attribution.MAIN_ARCHIVE = os.path.join(root, "no_archive")
         self.report = os.path.join(root, "REPORT.md")
         chapter6_attribution.main(["chapter6_attribution.py", self.out, self.report])
@@ -46,7 +51,8 @@ class AttributionTest(unittest.TestCase):
             self.text = f.read()
 
     def tearDown(self):
-        chapter6_attribution.CASES_FILE, chapter6_attribution.MAIN_OUT, chapter6_attribution.MAIN_ARCHIVE = self.saved
+        (chapter6_attribution.CASES_FILE, chapter6_attribution.MAIN_OUT, chapter6_attribution.MAIN_ARCHIVE,
+         chapter6_attribution.STUDY) = self.saved
         self.tmp.cleanup()
 
     def line(self, start):
