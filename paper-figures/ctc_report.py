@@ -63,9 +63,10 @@ def substeps_text(run):
 
 
 def source_text(run):
-    """Where a run's tables were read: the results folder, or the committed archive (ARCHIVE_ROOT)."""
+    """Where a run's tables were read (the results folder, or the committed archive: ARCHIVE_ROOT),
+    the program's revision and, where run.json has it, the CPU (wall times compare on one CPU only)."""
     where = "archive" if run.archived else "results"
-    return f"{where}, git {run.revision}"
+    return f"{where}, git {run.revision}" + (f", {run.cpu}" if run.cpu else "")
 
 
 def runs_section(out, groups, expected_seeds, failed):

@@ -90,14 +90,23 @@ class Run:
     def value(self, key):
         return self.summary.get(key, math.nan) if self.ended else math.nan
 
-    @property
-    def revision(self):
-        """The git revision of the program that made the run (its run.json), '?' where unknown."""
+    def run_json(self, key, default):
+        """A field of the run's run.json (default where the file or the field is missing)."""
         try:
             with open(os.path.join(self.folder, "run.json")) as f:
-                return json.load(f).get("git_revision", "?")
+                return json.load(f).get(key, default)
         except (OSError, ValueError):
-            return "?"
+            return default
+
+    @property
+    def revision(self):
+        """The git revision of the program that made the run, '?' where unknown."""
+        return self.run_json("git_revision", "?")
+
+    @property
+    def cpu(self):
+        """The CPU the run started on ('' for runs from before run.json recorded it)."""
+        return self.run_json("cpu", "")
 
     def param(self, key, default):
         try:

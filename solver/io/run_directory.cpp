@@ -39,6 +39,11 @@ std::string host_name() {
   return buffer;
 }
 
+std::string this_cpu() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  return cpu_model(cpuinfo);
+}
+
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (const unsigned char c : s) {
@@ -87,6 +92,17 @@ RunDirectory::RunDirectory(RunDirectory&& other) noexcept
   other.active_ = false;
 }
 
+std::string cpu_model(std::istream& cpuinfo) {
+  const std::string key = "model name";
+  for (std::string line; std::getline(cpuinfo, line);) {
+    const std::size_t colon = line.find(':');
+    if (line.compare(0, key.size(), key) != 0 || colon == std::string::npos) continue;
+    const std::size_t first = line.find_first_not_of(" \t", colon + 1);
+    if (first != std::string::npos) return line.substr(first, line.find_last_not_of(" \t\r") + 1 - first);
+  }
+  return "unknown";
+}
+
 RunDirectory::~RunDirectory() {
   if (!active_) return;
   try {
@@ -129,6 +145,7 @@ RunDirectory RunDirectory::create(const fs::path& results_root, const Scene& sce
   run.set("git_revision", json_string(info.git_revision));
   run.set("build_type", json_string(info.build_type));
   run.set("host", json_string(host_name()));
+  run.set("cpu", json_string(this_cpu()));
   run.set("threads", std::to_string(info.threads > 0 ? info.threads : omp_get_max_threads()));
   run.set("start_time", json_string(iso_time()));
   run.set("status", json_string("running"));
@@ -148,6 +165,7 @@ RunDirectory RunDirectory::reopen(const fs::path& directory, RunLock lock) {
     if (field == "wall_time_s") run.earlier_wall_seconds_ = std::stod(literal);
   run.set("status", json_string("running"));
   run.set("resumed", json_string(iso_time()));
+  run.set("resumed_cpu", json_string(this_cpu()));
   run.write_run_json();
   return run;
 }

@@ -9,11 +9,12 @@
 //
 // It is created only from a validated Scene, holds scene.ini (the resolved
 // scene, see Scene::write_resolved) and run.json (scene, run id, git revision,
-// build type, host, thread count, start time, status; at close also the end
-// time and wall time). The folder is locked (run_lock.hpp) while the RunDirectory lives: a
-// second process on it is refused. Until commit() it is a guard: destroyed uncommitted (the
-// run threw before writing anything meaningful) it removes the whole folder.
+// build type, host, CPU model, thread count, start time, status; at close also the end
+// time and wall time; a resumed run adds the time and CPU of its resumption). The folder is
+// locked (run_lock.hpp) while the RunDirectory lives: a second process on it is refused. Until commit() it is a guard:
+// destroyed uncommitted (the run threw before writing anything meaningful) it removes the whole folder.
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,6 +33,10 @@ struct RunInfo {
   std::string build_type = "unknown";
   int threads = 0;  // 0: omp_get_max_threads()
 };
+
+// The processor's name, the first "model name" line of a /proc/cpuinfo text ("unknown" if
+// none): wall times of runs on shared machines compare only on the same CPU.
+std::string cpu_model(std::istream& cpuinfo);
 
 // create() throws std::invalid_argument for the caller's input: a run id that is not a plain
 // folder name (checked before anything is created) or a results folder that cannot be made.

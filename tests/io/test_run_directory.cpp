@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <regex>
+#include <sstream>
 
 #include "io/run_directory.hpp"
 #include "test_support.hpp"
@@ -33,6 +34,7 @@ TEST(RunDirectory, CreatesSceneFolderWithTimestampIdResolvedSceneAndRunJson) {
                                            "\"threads\": 3",
                                            "\"status\": \"running\"",
                                            "\"host\": \"",
+                                           "\"cpu\": \"",
                                            "\"start_time\": \"",
                                            "\"scene\": \"channel\""};
   for (const auto& field : fields) EXPECT_NE(json.find(field), std::string::npos) << field << " in\n" << json;
@@ -136,6 +138,7 @@ TEST(RunDirectory, ReopenForResumeKeepsFieldsAndAddsWallTime) {
     const std::string running = testing::read_text(root / "run.json");
     EXPECT_NE(running.find("\"status\": \"running\""), std::string::npos);
     EXPECT_NE(running.find("\"resumed\": \""), std::string::npos);
+    EXPECT_NE(running.find("\"resumed_cpu\": \""), std::string::npos);
     EXPECT_NE(running.find("\"git_revision\": \"rev1\""), std::string::npos);
     again.close(RunOutcome::finished);
   }
@@ -164,6 +167,18 @@ TEST(RunDirectory, IsLockedWhileItLives) {
     run.close(RunOutcome::finished);
   }
   EXPECT_NO_THROW(RunLock{root});
+}
+
+// The CPU model of run.json, from the first "model name" line of /proc/cpuinfo's text.
+TEST(RunDirectory, ReadsTheCpuModelFromCpuinfo) {
+  std::istringstream intel(
+      "processor\t: 0\nvendor_id\t: GenuineIntel\nmodel name\t: Intel(R) Xeon(R) Processor @ 2.80GHz\n"
+      "processor\t: 1\nmodel name\t: other\n");
+  EXPECT_EQ(cpu_model(intel), "Intel(R) Xeon(R) Processor @ 2.80GHz");
+  std::istringstream amd("processor : 0\nmodel name :   AMD EPYC  \r\n");
+  EXPECT_EQ(cpu_model(amd), "AMD EPYC");
+  std::istringstream none("processor\t: 0\nmodel\t: 85\nmodel name\t:\n");
+  EXPECT_EQ(cpu_model(none), "unknown");
 }
 
 }  // namespace

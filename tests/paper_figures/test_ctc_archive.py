@@ -82,6 +82,16 @@ class ArchiveTest(unittest.TestCase):
             self.assertIn("reproductions/chapter6/scenes/curved.ini", text)
             self.assertNotIn(run_archive.ROOT, text)
 
+    def test_the_runs_table_names_the_cpu_where_run_json_has_it(self):
+        import ctc_report
+        path = os.path.join(self.results, "curved_f15_s2", "run.json")
+        with open(path, "w") as f:
+            f.write('{"git_revision": "abc1234", "cpu": "AMD EPYC"}\n')
+        runs = ctc_runs.find_runs(self.results, ["curved_f15"])["curved_f15"]
+        self.assertEqual([r.cpu for r in runs], ["", "AMD EPYC"])
+        self.assertEqual([ctc_report.source_text(r) for r in runs],
+                         ["results, git abc1234", "results, git abc1234, AMD EPYC"])
+
     def test_archiving_twice_gives_the_same_bytes(self):
         path = os.path.join(self.archive, "curved_f15_s1", "series.csv.gz")
         first = open(path, "rb").read()
