@@ -23,6 +23,10 @@ def main(argv):
     if len(argv) not in (2, 3):
         sys.exit(__doc__)
     out = argv[1]
+    if not os.path.isdir(out):
+        print(f"archive_ctc_runs.py: the results folder {out} does not exist (OUT: a sweep's results folder, "
+              "e.g. results/chapter6/quick or results/chapter6/contact/quick)", file=sys.stderr)
+        sys.exit(2)
     archive = argv[2] if len(argv) == 3 else os.path.join(ARCHIVE_ROOT, os.path.basename(os.path.normpath(out)))
     archived = []
     for name, (_, _, path) in run_folders(out).items():

@@ -92,6 +92,14 @@ class ArchiveTest(unittest.TestCase):
         self.assertEqual([ctc_report.source_text(r) for r in runs],
                          ["results, git abc1234", "results, git abc1234, AMD EPYC"])
 
+    def test_a_results_folder_that_does_not_exist_is_refused(self):
+        missing = os.path.join(self.tmp.name, "results", "no_such_study", "quick")
+        done = subprocess.run([sys.executable, os.path.join(FIGURES, "archive_ctc_runs.py"), missing, self.archive],
+                              capture_output=True, text=True)
+        self.assertEqual(done.returncode, 2)
+        self.assertIn(missing, done.stderr)
+        self.assertEqual(done.stderr.count("\n"), 1)  # one line
+
     def test_archiving_twice_gives_the_same_bytes(self):
         path = os.path.join(self.archive, "curved_f15_s1", "series.csv.gz")
         first = open(path, "rb").read()
