@@ -148,7 +148,7 @@ CALIBRATED_KINDS = ("bonds", "sites", "hotspot", "straight")
 CALIBRATED_NOTE = ("(a_w): the row depends on the cell-wall repulsion a_w = 200 (`cell.membrane_wall_repulsion`), a "
                    "choice calibrated on one event, the first wall contact of the curved f = 30 case, to the thesis's "
                    "\"few bonds, brief contacts\" (`reproductions/chapter6/contact/`: there the present program binds "
-                   "none at a_w = 200 and 12-14 receptors at 25-100); it is not a prediction.")
+                   "none at a_w = 200 and 12-16 receptors at 25-100); it is not a prediction.")
 
 
 REASONS = {
