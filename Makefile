@@ -89,8 +89,7 @@ reproduce-chapter6-attribution: build
 # the report of a fresh clone keeps them; paper-figures/archive_ctc_runs.py). STUDY=contact or
 # STUDY=attribution archives a side study's runs into reproductions/chapter6/STUDY/runs/$(PROFILE).
 archive-chapter6:
-	$(PYTHON) paper-figures/archive_ctc_runs.py results/chapter6/$(if $(STUDY),$(STUDY)/)$(PROFILE) \
-	  $(if $(STUDY),reproductions/chapter6/$(STUDY)/runs/$(PROFILE))
+	$(PYTHON) paper-figures/archive_ctc_runs.py results/chapter6/$(if $(STUDY),$(STUDY)/)$(PROFILE)
 
 # Redraw the figures, comparison table and report of a finished (or partial) sweep.
 figures-chapter4 figures-chapter5 figures-chapter6:

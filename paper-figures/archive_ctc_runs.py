@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Copy the tables of a chapter 6 sweep's ended runs into the committed archive
-(make archive-chapter6 [PROFILE=quick]).
+(make archive-chapter6 [PROFILE=quick] [STUDY=contact|attribution]).
 
 usage: archive_ctc_runs.py OUT [ARCHIVE]
-  OUT      a results folder, e.g. results/chapter6/quick (one folder <case>_s<seed> per run)
-  ARCHIVE  default reproductions/chapter6/runs/<profile of OUT>
+  OUT      a results folder, e.g. results/chapter6/quick or results/chapter6/contact/quick (one
+           folder <case>_s<seed> per run)
+  ARCHIVE  default reproductions/chapter6/runs/<profile of OUT>, or for a side study's OUT
+           reproductions/chapter6/<study>/runs/<profile> (ctc_runs.archive_of)
 
 Copies, for every run with a summary.csv: summary.csv, bond_events.csv, bond_histogram.csv,
 scene.ini, run.json and series.csv (gzipped, series.csv.gz). The membrane snapshots (VTK) stay
@@ -15,7 +17,7 @@ archived again.
 import os
 import sys
 
-from ctc_runs import ARCHIVE_ROOT, ARCHIVED_FILES, ARCHIVED_TABLES, run_folders
+from ctc_runs import ARCHIVED_FILES, ARCHIVED_TABLES, archive_of, run_folders
 from run_archive import archive_run
 
 
@@ -27,7 +29,7 @@ def main(argv):
         print(f"archive_ctc_runs.py: the results folder {out} does not exist (OUT: a sweep's results folder, "
               "e.g. results/chapter6/quick or results/chapter6/contact/quick)", file=sys.stderr)
         sys.exit(2)
-    archive = argv[2] if len(argv) == 3 else os.path.join(ARCHIVE_ROOT, os.path.basename(os.path.normpath(out)))
+    archive = argv[2] if len(argv) == 3 else archive_of(out)
     archived = []
     for name, (_, _, path) in run_folders(out).items():
         if os.path.isfile(os.path.join(path, "summary.csv")):

@@ -159,9 +159,20 @@ def run_folders(folder):
 
 def study_archive(study, out):
     """The committed copies of a side study's runs (reproductions/chapter6/<study>/runs/<profile>)
-    for the results folder OUT (results/chapter6/<study>/<profile>): archive_ctc_runs.py OUT ARCHIVE
-    writes them, find_runs reads them where OUT lacks a run."""
+    for the results folder OUT (results/chapter6/<study>/<profile>): archive_ctc_runs.py writes them,
+    find_runs reads them where OUT lacks a run."""
     return os.path.join(study, "runs", os.path.basename(os.path.normpath(out)))
+
+
+def archive_of(out):
+    """Where the runs of the results folder OUT are archived: ARCHIVE_ROOT/<profile> for the main sweep
+    (results/chapter6/<profile>), study_archive for a side study's (results/chapter6/<study>/<profile>,
+    <study> a folder of reproductions/chapter6)."""
+    parent = os.path.basename(os.path.dirname(os.path.abspath(out)))
+    study = os.path.join(ROOT, "reproductions", "chapter6", parent)
+    if parent != "chapter6" and os.path.isdir(study):
+        return study_archive(study, out)
+    return os.path.join(ARCHIVE_ROOT, os.path.basename(os.path.normpath(out)))
 
 
 def find_runs(out, cases, archive=None):
